@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.25)
+project(ballast VERSION 0.1.0 DESCRIPTION "DEM of railway ballast with convex polyhedral grains" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(BALLAST_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(BALLAST_BUILD_BENCH "Build the Google Benchmark kernels" ON)
+option(BALLAST_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Warnings for our own code only; third-party headers come in as SYSTEM through imported targets.
+add_library(ballast_warnings INTERFACE)
+target_compile_options(ballast_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+
+if(BALLAST_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(CGAL REQUIRED)
+find_package(Threads REQUIRED)
+
+# Libraries in dependency order; a subset can be built with -DBALLAST_LIBRARIES="geom;io;apps".
+set(BALLAST_LIBRARIES "geom;shapegen;contact;io;apps" CACHE STRING "Library folders to build")
+foreach(lib IN LISTS BALLAST_LIBRARIES)
+  add_subdirectory(${lib})
+endforeach()
+
+if(BALLAST_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+
+if(BALLAST_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

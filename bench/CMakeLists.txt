@@ -1,0 +1,5 @@
+foreach(lib IN ITEMS geom shapegen contact)
+  if(lib IN_LIST BALLAST_LIBRARIES)
+    add_subdirectory(${lib})
+  endif()
+endforeach()

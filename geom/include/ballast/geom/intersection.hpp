@@ -1,0 +1,97 @@
+// Intersection of two posed convex polyhedra: the intersection polyhedron with each face tagged by the
+// grain it came from, its volume and centroid, the boundary segments where A-faces meet B-faces, and the
+// contact normal fitted through those segments (the paper's sections 3.2 and 3.3).
+#pragma once
+
+#include "ballast/geom/polyhedron.hpp"
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace ballast::geom {
+
+enum class IntersectMethod : std::uint8_t {
+  Clip,  // half-space clipping of A by B's planes in double precision, allocation-free once warm
+  Dual,  // the paper's dual method with CGAL hulls: the reference
+};
+
+enum class FaceSource : std::uint8_t { A, B };
+
+// How the normal was found: the least-squares plane through the boundary segments, or, when those
+// are absent or degenerate (one grain inside the other, identical grains), a fallback.
+enum class NormalSource : std::uint8_t {
+  None,          // no overlap
+  BoundaryFit,   // least-squares plane through the A/B boundary segments (the paper)
+  AreaWeighted,  // sum of area x outward normal of the A-faces of the intersection
+  CentroidLine,  // direction from A's centroid to B's centroid
+  Fixed,         // +z: only when nothing else defines a direction (identical, concentric grains)
+};
+
+struct Segment {
+  Vec3 p = Vec3::Zero();
+  Vec3 q = Vec3::Zero();
+};
+
+// All coordinates are world coordinates.
+struct Intersection {
+  double volume = 0.0;
+  Vec3 centroid = Vec3::Zero();
+  Vec3 normal = Vec3::Zero();  // unit, from A towards B; zero when volume == 0
+  NormalSource normalSource = NormalSource::None;
+
+  std::vector<Vec3> vertices;
+  std::vector<int> faceStart;     // faceCount()+1 offsets
+  std::vector<int> faceVertices;  // counter-clockwise seen from outside
+  std::vector<FaceSource> faceSource;
+  std::vector<int> faceOrigin;    // index of the face in its grain
+  std::vector<Segment> boundary;  // edges between an A-face and a B-face
+
+  bool overlapping() const { return volume > 0.0; }
+  int faceCount() const { return static_cast<int>(faceSource.size()); }
+  std::span<const int> face(int f) const {
+    return {faceVertices.data() + faceStart[f], static_cast<size_t>(faceStart[f + 1] - faceStart[f])};
+  }
+};
+
+struct IntersectOptions {
+  IntersectMethod method = IntersectMethod::Clip;
+  // Interior-point hint for the dual method (world coordinates), e.g. the last step's centroid; used
+  // only when strictly inside both grains.
+  const Vec3* hint = nullptr;
+};
+
+// Scratch buffers reused between calls so the clipping path allocates nothing once warm.
+struct IntersectWorkspace {
+  std::vector<Vec3> pos;           // vertex positions (A-local frame)
+  std::vector<double> dist;        // signed distances to the current plane
+  std::vector<int> faceStart[2], faceVerts[2], faceOrigin[2];
+  std::vector<FaceSource> faceSource[2];
+  std::vector<int> live;           // vertex ids referenced by the current polyhedron
+  std::vector<int> remap;          // old -> compact vertex id
+  std::vector<int> newKeyIn, newKeyOut, newId;  // cut points of the current pass, keyed by edge
+  std::vector<int> capFrom, capTo;              // hole edges of the current pass
+  std::vector<int> order;          // plane order
+  std::vector<double> key;
+  std::vector<Plane> planesB;      // B's planes in A's frame
+  std::vector<int> heFrom, heTo, heFace, heStart, heNext;  // half-edge matching for boundary segments
+};
+
+// Intersection into `out`, reusing the buffers of `out` and `ws`.
+void intersect(const ConvexPolyhedron& a, const Pose& pa, const ConvexPolyhedron& b, const Pose& pb,
+               Intersection& out, IntersectWorkspace& ws, const IntersectOptions& options = {});
+
+// Convenience form that allocates.
+Intersection intersect(const ConvexPolyhedron& a, const Pose& pa, const ConvexPolyhedron& b, const Pose& pb,
+                       const IntersectOptions& options = {});
+
+// Least-squares plane through segments, each weighted uniformly along its length.
+struct PlaneFit {
+  bool ok = false;      // false when the segments have no length or do not define a unique plane
+  Vec3 point = Vec3::Zero();
+  Vec3 normal = Vec3::Zero();
+  Vec3 eigenvalues = Vec3::Zero();  // of the length-weighted scatter matrix, ascending
+};
+PlaneFit fitPlane(std::span<const Segment> segments);
+
+}  // namespace ballast::geom

@@ -1,0 +1,82 @@
+// Convex polyhedron: vertices, polygonal faces with outward unit normals, edges with their two faces,
+// and its mass properties (volume, centroid, inertia by tetrahedra after Tonon 2004).
+#pragma once
+
+#include "ballast/geom/types.hpp"
+
+#include <span>
+#include <vector>
+
+namespace ballast::geom {
+
+// An edge v0->v1 as it runs counter-clockwise round face f0 seen from outside; f1 is the face across it.
+struct Edge {
+  int v0 = -1, v1 = -1;
+  int f0 = -1, f1 = -1;
+};
+
+struct ConvexPolyhedron {
+  std::vector<Vec3> vertices;
+  std::vector<int> faceStart;     // faceCount()+1 offsets into faceVertices
+  std::vector<int> faceVertices;  // each face counter-clockwise seen from outside
+  std::vector<Plane> planes;      // one per face, outward unit normal
+  std::vector<Edge> edges;
+
+  int faceCount() const { return static_cast<int>(planes.size()); }
+  int vertexCount() const { return static_cast<int>(vertices.size()); }
+  int edgeCount() const { return static_cast<int>(edges.size()); }
+  std::span<const int> face(int f) const {
+    return {faceVertices.data() + faceStart[f], static_cast<size_t>(faceStart[f + 1] - faceStart[f])};
+  }
+};
+
+// Convex hull of points (CGAL inside), coplanar hull triangles merged into polygonal faces. Points
+// closer than `relTol` times the point cloud's extent to a face plane count as on it.
+// Throws GeomError when the points are fewer than four, not finite, or (nearly) coplanar.
+ConvexPolyhedron convexHull(std::span<const Vec3> points, double relTol = 1e-9);
+
+// Builds faces, planes and edges from vertices and counter-clockwise faces that are known to be a
+// convex polyhedron (no hull computed). Used by the clipping path and by tests.
+ConvexPolyhedron fromFaces(std::vector<Vec3> vertices, const std::vector<std::vector<int>>& faces);
+
+// The same polyhedron with every vertex mapped through `pose` (topology unchanged).
+ConvexPolyhedron transformed(const ConvexPolyhedron& p, const Pose& pose);
+
+// Largest distance of a vertex from `center`.
+double boundingRadius(const ConvexPolyhedron& p, const Vec3& center = Vec3::Zero());
+
+// True when `x` satisfies every face plane with at least `margin` to spare (margin > 0: strictly inside).
+bool containsLocal(const ConvexPolyhedron& p, const Vec3& x, double margin = 0.0);
+inline bool contains(const ConvexPolyhedron& p, const Pose& pose, const Vec3& worldPoint, double margin = 0.0) {
+  return containsLocal(p, pose.applyInverse(worldPoint), margin);
+}
+
+// Mass properties per unit density: volume, centroid, inertia tensor about the centroid.
+struct MassProperties {
+  double volume = 0.0;
+  Vec3 centroid = Vec3::Zero();
+  Mat3 inertia = Mat3::Zero();
+};
+MassProperties massProperties(const ConvexPolyhedron& p);
+
+// Tonon's explicit inertia tensor of the tetrahedron (p1..p4) about the coordinate origin, unit density.
+Mat3 tetrahedronInertia(const Vec3& p1, const Vec3& p2, const Vec3& p3, const Vec3& p4);
+
+// Principal axes of a symmetric inertia tensor: rotation whose columns are the axes (right-handed),
+// moments ascending.
+struct PrincipalAxes {
+  Quat rotation = Quat::Identity();
+  Vec3 moments = Vec3::Zero();
+};
+PrincipalAxes principalAxes(const Mat3& inertia);
+
+// The polyhedron moved into its principal frame (centroid at the origin, inertia diagonal) and the pose
+// that maps it back: original vertices == placed.apply(frame vertices).
+struct PrincipalShape {
+  ConvexPolyhedron shape;
+  Pose placed;
+  MassProperties mass;  // in the principal frame: centroid 0, inertia diagonal
+};
+PrincipalShape toPrincipalFrame(const ConvexPolyhedron& p);
+
+}  // namespace ballast::geom

@@ -1,0 +1,289 @@
+#include "ballast/geom/polyhedron.hpp"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/convex_hull_3.h>
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+
+namespace ballast::geom {
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = K::Point_3;
+using Mesh = CGAL::Surface_mesh<Point>;
+
+// Newell's normal of a polygon: robust for near-degenerate polygons, its length is twice the area.
+Vec3 newellNormal(const std::vector<Vec3>& v, std::span<const int> f) {
+  Vec3 n = Vec3::Zero();
+  for (size_t i = 0; i < f.size(); ++i) {
+    const Vec3& p = v[f[i]];
+    const Vec3& q = v[f[(i + 1) % f.size()]];
+    n.x() += (p.y() - q.y()) * (p.z() + q.z());
+    n.y() += (p.z() - q.z()) * (p.x() + q.x());
+    n.z() += (p.x() - q.x()) * (p.y() + q.y());
+  }
+  return n;
+}
+
+// Sorts the vertices of a convex planar polygon counter-clockwise about `normal`.
+void sortCounterClockwise(const std::vector<Vec3>& v, std::vector<int>& ids, const Vec3& normal) {
+  Vec3 c = Vec3::Zero();
+  for (int i : ids) c += v[i];
+  c /= static_cast<double>(ids.size());
+  const Vec3 u = (normal.unitOrthogonal()).normalized();
+  const Vec3 w = normal.cross(u);
+  std::vector<std::pair<double, int>> ang;
+  ang.reserve(ids.size());
+  for (int i : ids) {
+    const Vec3 r = v[i] - c;
+    ang.emplace_back(std::atan2(r.dot(w), r.dot(u)), i);
+  }
+  std::sort(ang.begin(), ang.end());
+  for (size_t k = 0; k < ids.size(); ++k) ids[k] = ang[k].second;
+}
+
+void buildEdges(ConvexPolyhedron& p) {
+  std::map<std::pair<int, int>, int> directed;  // (v0, v1) -> face
+  for (int f = 0; f < p.faceCount(); ++f) {
+    auto fv = p.face(f);
+    for (size_t i = 0; i < fv.size(); ++i) directed[{fv[i], fv[(i + 1) % fv.size()]}] = f;
+  }
+  p.edges.clear();
+  for (const auto& [key, f] : directed) {
+    if (key.first > key.second) continue;
+    auto it = directed.find({key.second, key.first});
+    if (it == directed.end()) throw GeomError("polyhedron is not closed: an edge has only one face");
+    p.edges.push_back({key.first, key.second, f, it->second});
+  }
+}
+
+}  // namespace
+
+ConvexPolyhedron fromFaces(std::vector<Vec3> vertices, const std::vector<std::vector<int>>& faces) {
+  ConvexPolyhedron p;
+  p.vertices = std::move(vertices);
+  p.faceStart.push_back(0);
+  for (const auto& f : faces) {
+    if (f.size() < 3) throw GeomError("a face has fewer than three vertices");
+    for (int i : f) {
+      if (i < 0 || i >= p.vertexCount()) throw GeomError("a face refers to a vertex that does not exist");
+      p.faceVertices.push_back(i);
+    }
+    p.faceStart.push_back(static_cast<int>(p.faceVertices.size()));
+    Vec3 n = newellNormal(p.vertices, p.face(p.faceCount()));
+    const double len = n.norm();
+    if (!(len > 0.0)) throw GeomError("a face has zero area");
+    n /= len;
+    double d = 0.0;
+    for (int i : f) d += n.dot(p.vertices[i]);
+    p.planes.push_back({n, d / static_cast<double>(f.size())});
+  }
+  buildEdges(p);
+  return p;
+}
+
+ConvexPolyhedron convexHull(std::span<const Vec3> points, double relTol) {
+  if (points.size() < 4) throw GeomError("convex hull needs at least four points");
+  Vec3 lo = points[0], hi = points[0];
+  for (const Vec3& x : points) {
+    if (!x.allFinite()) throw GeomError("convex hull of a point that is not finite");
+    lo = lo.cwiseMin(x);
+    hi = hi.cwiseMax(x);
+  }
+  const double extent = (hi - lo).norm();
+  if (!(extent > 0.0)) throw GeomError("convex hull of coincident points");
+  const double tol = relTol * extent;
+
+  std::vector<Point> pts;
+  pts.reserve(points.size());
+  for (const Vec3& x : points) pts.emplace_back(x.x(), x.y(), x.z());
+  Mesh mesh;
+  CGAL::convex_hull_3(pts.begin(), pts.end(), mesh);
+  if (mesh.number_of_faces() < 4) throw GeomError("points are coplanar: no solid hull");
+
+  std::vector<Vec3> hv;
+  std::vector<int> meshToHull(mesh.number_of_vertices() + mesh.number_of_removed_vertices(), -1);
+  for (auto vd : mesh.vertices()) {
+    const Point& q = mesh.point(vd);
+    meshToHull[vd.idx()] = static_cast<int>(hv.size());
+    hv.emplace_back(q.x(), q.y(), q.z());
+  }
+  struct Tri {
+    int v[3];
+    Vec3 n;
+    double area;
+  };
+  std::vector<Tri> tris;
+  for (auto fd : mesh.faces()) {
+    Tri t{};
+    int k = 0;
+    for (auto vd : CGAL::vertices_around_face(mesh.halfedge(fd), mesh)) t.v[k++] = meshToHull[vd.idx()];
+    const Vec3 c = (hv[t.v[1]] - hv[t.v[0]]).cross(hv[t.v[2]] - hv[t.v[0]]);
+    t.area = 0.5 * c.norm();
+    t.n = c.normalized();
+    tris.push_back(t);
+  }
+  // Merge coplanar triangles, seeding faces with the largest triangles whose normals are the most
+  // reliable.
+  std::vector<int> byArea(tris.size());
+  std::iota(byArea.begin(), byArea.end(), 0);
+  std::stable_sort(byArea.begin(), byArea.end(), [&](int x, int y) { return tris[x].area > tris[y].area; });
+  std::vector<int> faceOf(tris.size(), -1);
+  std::vector<std::vector<int>> faceTris;
+  for (int s : byArea) {
+    if (faceOf[s] >= 0) continue;
+    const Vec3 n = tris[s].n;
+    const double d = n.dot(hv[tris[s].v[0]]);
+    const int f = static_cast<int>(faceTris.size());
+    faceTris.emplace_back();
+    for (size_t t = 0; t < tris.size(); ++t) {
+      if (faceOf[t] >= 0 || tris[t].n.dot(n) < 0.0) continue;
+      bool on = true;
+      for (int k = 0; k < 3 && on; ++k) on = std::abs(n.dot(hv[tris[t].v[k]]) - d) <= tol;
+      if (on) {
+        faceOf[t] = f;
+        faceTris[f].push_back(static_cast<int>(t));
+      }
+    }
+  }
+  if (faceTris.size() < 4) throw GeomError("points are (nearly) coplanar: no solid hull");
+  // Vertex sets per face; drop vertices that are not corners (on fewer than three faces).
+  std::vector<std::vector<int>> faceVerts(faceTris.size());
+  std::vector<int> faceCountOfVertex(hv.size(), 0);
+  for (size_t f = 0; f < faceTris.size(); ++f) {
+    auto& fv = faceVerts[f];
+    for (int t : faceTris[f])
+      for (int v : tris[t].v) fv.push_back(v);
+    std::sort(fv.begin(), fv.end());
+    fv.erase(std::unique(fv.begin(), fv.end()), fv.end());
+    for (int v : fv) ++faceCountOfVertex[v];
+  }
+  std::vector<int> newId(hv.size(), -1);
+  std::vector<Vec3> verts;
+  for (size_t v = 0; v < hv.size(); ++v) {
+    if (faceCountOfVertex[v] >= 3) {
+      newId[v] = static_cast<int>(verts.size());
+      verts.push_back(hv[v]);
+    }
+  }
+  std::vector<std::vector<int>> faces;
+  for (size_t f = 0; f < faceTris.size(); ++f) {
+    std::vector<int> ids;
+    for (int v : faceVerts[f])
+      if (newId[v] >= 0) ids.push_back(newId[v]);
+    if (ids.size() < 3) continue;
+    Vec3 n = Vec3::Zero();
+    for (int t : faceTris[f]) n += tris[t].area * tris[t].n;
+    sortCounterClockwise(verts, ids, n.normalized());
+    faces.push_back(std::move(ids));
+  }
+  return fromFaces(std::move(verts), faces);
+}
+
+ConvexPolyhedron transformed(const ConvexPolyhedron& p, const Pose& pose) {
+  ConvexPolyhedron r = p;
+  for (Vec3& v : r.vertices) v = pose.apply(v);
+  for (Plane& pl : r.planes) pl = transformPlane(pl, pose);
+  return r;
+}
+
+double boundingRadius(const ConvexPolyhedron& p, const Vec3& center) {
+  double r2 = 0.0;
+  for (const Vec3& v : p.vertices) r2 = std::max(r2, (v - center).squaredNorm());
+  return std::sqrt(r2);
+}
+
+bool containsLocal(const ConvexPolyhedron& p, const Vec3& x, double margin) {
+  for (const Plane& pl : p.planes)
+    if (pl.signedDistance(x) > -margin) return false;
+  return true;
+}
+
+Mat3 tetrahedronInertia(const Vec3& p1, const Vec3& p2, const Vec3& p3, const Vec3& p4) {
+  const double detJ = (p2 - p1).dot((p3 - p1).cross(p4 - p1));
+  const Vec3* p[4] = {&p1, &p2, &p3, &p4};
+  // sum_{i<=j} u_i u_j and the mixed sums of Tonon's formulas.
+  auto sq = [&](int a) {
+    double s = 0.0;
+    for (int i = 0; i < 4; ++i)
+      for (int j = i; j < 4; ++j) s += (*p[i])[a] * (*p[j])[a];
+    return s;
+  };
+  auto mixed = [&](int a, int b) {
+    double s = 0.0;
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) s += (i == j ? 2.0 : 1.0) * (*p[i])[a] * (*p[j])[b];
+    return s;
+  };
+  const double xx = sq(0), yy = sq(1), zz = sq(2);
+  const double a = detJ * (yy + zz) / 60.0;
+  const double b = detJ * (xx + zz) / 60.0;
+  const double c = detJ * (xx + yy) / 60.0;
+  const double ap = detJ * mixed(1, 2) / 120.0;  // yz
+  const double bp = detJ * mixed(0, 2) / 120.0;  // xz
+  const double cp = detJ * mixed(0, 1) / 120.0;  // xy
+  Mat3 I;
+  I << a, -cp, -bp, -cp, b, -ap, -bp, -ap, c;
+  return I;
+}
+
+MassProperties massProperties(const ConvexPolyhedron& p) {
+  // Fan tetrahedra from a reference point inside the solid keep the terms small and of one sign.
+  Vec3 ref = Vec3::Zero();
+  for (const Vec3& v : p.vertices) ref += v;
+  ref /= static_cast<double>(p.vertices.size());
+  double vol = 0.0;
+  Vec3 first = Vec3::Zero();
+  Mat3 inertiaRef = Mat3::Zero();
+  const Vec3 o = Vec3::Zero();
+  for (int f = 0; f < p.faceCount(); ++f) {
+    auto fv = p.face(f);
+    const Vec3 a = p.vertices[fv[0]] - ref;
+    for (size_t i = 1; i + 1 < fv.size(); ++i) {
+      const Vec3 b = p.vertices[fv[i]] - ref;
+      const Vec3 c = p.vertices[fv[i + 1]] - ref;
+      const double v6 = a.dot(b.cross(c));
+      vol += v6 / 6.0;
+      first += v6 / 24.0 * (a + b + c);
+      inertiaRef += tetrahedronInertia(o, a, b, c);
+    }
+  }
+  MassProperties m;
+  m.volume = vol;
+  if (!(vol > 0.0)) return m;
+  const Vec3 cRel = first / vol;
+  m.centroid = ref + cRel;
+  // Parallel-axis shift from the reference point to the centroid.
+  m.inertia = inertiaRef - vol * (cRel.squaredNorm() * Mat3::Identity() - cRel * cRel.transpose());
+  return m;
+}
+
+PrincipalAxes principalAxes(const Mat3& inertia) {
+  Eigen::SelfAdjointEigenSolver<Mat3> es(0.5 * (inertia + inertia.transpose()));
+  Mat3 r = es.eigenvectors();
+  if (r.determinant() < 0.0) r.col(2) = -r.col(2);
+  PrincipalAxes ax;
+  ax.rotation = Quat(r).normalized();
+  ax.moments = es.eigenvalues();
+  return ax;
+}
+
+PrincipalShape toPrincipalFrame(const ConvexPolyhedron& p) {
+  const MassProperties m = massProperties(p);
+  const PrincipalAxes ax = principalAxes(m.inertia);
+  PrincipalShape s;
+  s.placed = {ax.rotation, m.centroid};
+  s.shape = transformed(p, s.placed.inverse());
+  s.mass.volume = m.volume;
+  s.mass.centroid = Vec3::Zero();
+  s.mass.inertia = ax.moments.asDiagonal();
+  return s;
+}
+
+}  // namespace ballast::geom

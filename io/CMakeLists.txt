@@ -1,0 +1,10 @@
+# ballast::io — files: YADE text polyhedra, VTU writers (VTK only inside the .cpp files).
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+add_library(ballast_io
+  src/files.cpp
+  src/yade_text.cpp
+  src/vtu.cpp
+)
+add_library(ballast::io ALIAS ballast_io)
+target_include_directories(ballast_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(ballast_io PUBLIC ballast::geom PRIVATE ${VTK_LIBRARIES} ballast_warnings)

@@ -1,0 +1,6 @@
+# One GoogleTest executable per library, mirroring the folders; each links its library alone.
+foreach(lib IN ITEMS geom shapegen contact io apps)
+  if(lib IN_LIST BALLAST_LIBRARIES)
+    add_subdirectory(${lib})
+  endif()
+endforeach()

@@ -1,0 +1,126 @@
+#include "test_shapes.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace ballast::geom;
+
+TEST(ConvexHull, CubeWithExtraPointsMergesCoplanarTriangles) {
+  std::vector<Vec3> pts;
+  for (int i = 0; i < 8; ++i) pts.emplace_back(i & 1, (i >> 1) & 1, (i >> 2) & 1);
+  pts.emplace_back(0.5, 0.5, 0.5);  // interior
+  pts.emplace_back(0.5, 0.5, 1.0);  // on a face
+  pts.emplace_back(1.0, 0.5, 0.0);  // on an edge
+  const ConvexPolyhedron c = convexHull(pts);
+  EXPECT_EQ(c.vertexCount(), 8);
+  EXPECT_EQ(c.faceCount(), 6);
+  EXPECT_EQ(c.edgeCount(), 12);
+  for (int f = 0; f < c.faceCount(); ++f) {
+    EXPECT_EQ(c.face(f).size(), 4u);
+    const Vec3 n = c.planes[f].n;
+    EXPECT_NEAR(n.norm(), 1.0, 1e-15);
+    EXPECT_NEAR(n.cwiseAbs().maxCoeff(), 1.0, 1e-15);  // axis-aligned
+    // outward: the cube's centre is behind every plane
+    EXPECT_LT(c.planes[f].signedDistance(Vec3(0.5, 0.5, 0.5)), -0.49);
+    for (int v : c.face(f)) EXPECT_NEAR(c.planes[f].signedDistance(c.vertices[v]), 0.0, 1e-15);
+  }
+  for (const Edge& e : c.edges) {
+    EXPECT_NE(e.f0, e.f1);
+    EXPECT_NEAR((c.vertices[e.v0] - c.vertices[e.v1]).norm(), 1.0, 1e-15);
+  }
+}
+
+TEST(ConvexHull, FacesAreCounterClockwiseFromOutside) {
+  std::mt19937_64 rng(7);
+  const ConvexPolyhedron p = test::randomGrain(rng);
+  for (int f = 0; f < p.faceCount(); ++f) {
+    auto fv = p.face(f);
+    Vec3 area = Vec3::Zero();
+    for (size_t i = 1; i + 1 < fv.size(); ++i)
+      area += (p.vertices[fv[i]] - p.vertices[fv[0]]).cross(p.vertices[fv[i + 1]] - p.vertices[fv[0]]);
+    EXPECT_GT(area.dot(p.planes[f].n), 0.0);
+  }
+  // Euler's formula for a convex polyhedron.
+  EXPECT_EQ(p.vertexCount() - p.edgeCount() + p.faceCount(), 2);
+}
+
+TEST(ConvexHull, RejectsDegenerateInput) {
+  std::vector<Vec3> flat = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {0.5, 0.5, 0}};
+  EXPECT_THROW(convexHull(flat), GeomError);
+  std::vector<Vec3> few = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  EXPECT_THROW(convexHull(few), GeomError);
+  std::vector<Vec3> nan = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, std::nan("")}};
+  EXPECT_THROW(convexHull(nan), GeomError);
+}
+
+TEST(MassProperties, TononWorkedExample) {
+  // Tonon (2004), J. Math. Stat. 1(1): tetrahedron and its inertia about its centroid (unit density).
+  const Vec3 p[4] = {{8.33220, -11.86875, 0.93355}, {0.75523, 5.00000, 16.37072},
+                     {52.61236, 5.00000, -5.38580}, {2.00000, 5.00000, 3.00000}};
+  const Vec3 c = (p[0] + p[1] + p[2] + p[3]) / 4.0;
+  const Mat3 I = tetrahedronInertia(p[0] - c, p[1] - c, p[2] - c, p[3] - c);
+  const double rel = 1e-7;  // the published values carry 10 significant digits of rounded input
+  EXPECT_NEAR(I(0, 0), 43520.33257, rel * 43520.33257);
+  EXPECT_NEAR(I(1, 1), 194711.28938, rel * 194711.28938);
+  EXPECT_NEAR(I(2, 2), 191168.76173, rel * 191168.76173);
+  EXPECT_NEAR(-I(1, 2), 4417.66150, rel * 4417.66150);  // a'
+  EXPECT_NEAR(-I(0, 2), -46343.16662, rel * 46343.16662);       // b'
+  EXPECT_NEAR(-I(0, 1), 11996.20119, rel * 11996.20119);        // c'
+  // The same tetrahedron as a polyhedron gives the same tensor and its volume |det J| / 6.
+  const ConvexPolyhedron t = convexHull(std::vector<Vec3>(p, p + 4));
+  const MassProperties m = massProperties(t);
+  EXPECT_NEAR(m.volume, 1873.2333642164, 1e-9);
+  EXPECT_NEAR((m.centroid - c).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((m.inertia - I).norm() / I.norm(), 0.0, 1e-13);
+}
+
+TEST(MassProperties, BoxAnalytic) {
+  const ConvexPolyhedron b = test::box(Vec3(1, 2, 3), Vec3(3, 3, 7));  // 2 x 1 x 4
+  const MassProperties m = massProperties(b);
+  EXPECT_NEAR(m.volume, 8.0, 1e-13);
+  EXPECT_NEAR((m.centroid - Vec3(2, 2.5, 5)).norm(), 0.0, 1e-13);
+  const double V = 8.0;
+  EXPECT_NEAR(m.inertia(0, 0), V * (1 + 16) / 12.0, 1e-12);
+  EXPECT_NEAR(m.inertia(1, 1), V * (4 + 16) / 12.0, 1e-12);
+  EXPECT_NEAR(m.inertia(2, 2), V * (4 + 1) / 12.0, 1e-12);
+  EXPECT_NEAR(m.inertia(0, 1), 0.0, 1e-12);
+  EXPECT_NEAR(m.inertia(0, 2), 0.0, 1e-12);
+  EXPECT_NEAR(m.inertia(1, 2), 0.0, 1e-12);
+}
+
+TEST(MassProperties, PrincipalFrameOfARotatedBox) {
+  const ConvexPolyhedron b = test::box(Vec3(-1, -0.5, -2), Vec3(1, 0.5, 2));
+  const Pose pose{Quat(Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized())), Vec3(5, -3, 2)};
+  const PrincipalShape s = toPrincipalFrame(transformed(b, pose));
+  EXPECT_NEAR(s.mass.volume, 8.0, 1e-12);
+  EXPECT_NEAR((s.placed.t - pose.t).norm(), 0.0, 1e-12);
+  // Moments ascending: about the long axis (z, 4) smallest.
+  EXPECT_NEAR(s.mass.inertia(0, 0), 8.0 * (4 + 1) / 12.0, 1e-11);
+  EXPECT_NEAR(s.mass.inertia(1, 1), 8.0 * (1 + 16) / 12.0, 1e-11);
+  EXPECT_NEAR(s.mass.inertia(2, 2), 8.0 * (4 + 16) / 12.0, 1e-11);
+  const MassProperties inFrame = massProperties(s.shape);
+  EXPECT_NEAR(inFrame.centroid.norm(), 0.0, 1e-12);
+  EXPECT_NEAR(inFrame.inertia(0, 1), 0.0, 1e-11);
+  EXPECT_NEAR(inFrame.inertia(1, 2), 0.0, 1e-11);
+  EXPECT_NEAR(s.placed.q.toRotationMatrix().determinant(), 1.0, 1e-12);
+  // placed maps frame vertices back onto the original ones.
+  const ConvexPolyhedron back = transformed(s.shape, s.placed);
+  const ConvexPolyhedron orig = transformed(b, pose);
+  for (const Vec3& v : back.vertices) {
+    double best = 1e9;
+    for (const Vec3& w : orig.vertices) best = std::min(best, (v - w).norm());
+    EXPECT_LT(best, 1e-12);
+  }
+}
+
+TEST(PointInPolyhedron, InsideOutsideAndPose) {
+  const ConvexPolyhedron c = test::unitCube();
+  const Pose pose{Quat(Eigen::AngleAxisd(M_PI / 4, Vec3::UnitZ())), Vec3(10, 0, 0)};
+  EXPECT_TRUE(contains(c, pose, Vec3(10, 0, 0)));
+  EXPECT_TRUE(contains(c, pose, Vec3(10.7, 0, 0)));   // along the rotated diagonal (0.707 inside)
+  EXPECT_FALSE(contains(c, pose, Vec3(10.72, 0, 0)));
+  EXPECT_FALSE(contains(c, pose, Vec3(10.5, 0.5, 0)));
+  EXPECT_TRUE(contains(c, Pose{}, Vec3(0.5, 0, 0)));          // on the boundary: inside with margin 0
+  EXPECT_FALSE(contains(c, Pose{}, Vec3(0.5, 0, 0), 1e-9));   // but not strictly inside
+}
