@@ -1,1 +1,11 @@
-# filled in by the contact work
+# ballast::contact — broad phase, pair cache, narrow phase and walls. Public headers use Eigen and geom only.
+add_library(ballast_contact
+  src/aabb.cpp
+  src/broad_phase.cpp
+  src/narrow_phase.cpp
+  src/walls.cpp
+  src/pipeline.cpp
+)
+add_library(ballast::contact ALIAS ballast_contact)
+target_include_directories(ballast_contact PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(ballast_contact PUBLIC ballast::geom PRIVATE ballast_warnings)
