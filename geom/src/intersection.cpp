@@ -72,52 +72,24 @@ void finishIntersection(IntersectWorkspace& ws, int cur, const ConvexPolyhedron&
     out.faceOrigin.push_back(ws.faceOrigin[cur][f]);
   }
 
-  // Half-edges grouped by their start vertex, to find the face across each edge.
-  const int nv = static_cast<int>(out.vertices.size());
-  const int nh = static_cast<int>(out.faceVertices.size());
-  ws.heStart.assign(nv + 1, 0);
-  ws.heFrom.resize(nh);
-  ws.heTo.resize(nh);
-  ws.heFace.resize(nh);
-  for (int f = 0; f < nf; ++f)
-    for (int k = out.faceStart[f]; k < out.faceStart[f + 1]; ++k) ++ws.heStart[out.faceVertices[k] + 1];
-  for (int v = 0; v < nv; ++v) ws.heStart[v + 1] += ws.heStart[v];
-  ws.heNext.assign(ws.heStart.begin(), ws.heStart.end() - 1);  // fill cursor per vertex
-  for (int f = 0; f < nf; ++f) {
-    const int s = out.faceStart[f], e = out.faceStart[f + 1];
-    for (int k = s; k < e; ++k) {
-      const int from = out.faceVertices[k];
-      const int to = out.faceVertices[k + 1 < e ? k + 1 : s];
-      const int slot = ws.heNext[from]++;
-      ws.heFrom[slot] = from;
-      ws.heTo[slot] = to;
-      ws.heFace[slot] = f;
-    }
-  }
   // A-faces: boundary segments where the face across is a B-face, and the area vector of all A-faces
   // (it points from A into B and orients the normal).
+  const auto& nbr = ws.edgeNeighbour[cur];
   Vec3 areaA = Vec3::Zero();
-  Vec3 areaAll = Vec3::Zero();
+  double areaAll = 0.0;
   for (int f = 0; f < nf; ++f) {
-    const int s = out.faceStart[f], e = out.faceStart[f + 1];
+    const int s = fs[f], e = fs[f + 1];
     Vec3 area = Vec3::Zero();
-    const Vec3& p0 = out.vertices[out.faceVertices[s]];
-    for (int k = s + 1; k + 1 < e; ++k)
-      area += (out.vertices[out.faceVertices[k]] - p0).cross(out.vertices[out.faceVertices[k + 1]] - p0);
-    areaAll += area.cwiseAbs();
+    const Vec3& p0 = ws.pos[fv[s]];
+    for (int k = s + 1; k + 1 < e; ++k) area += (ws.pos[fv[k]] - p0).cross(ws.pos[fv[k + 1]] - p0);
+    areaAll += area.norm();
     if (out.faceSource[f] != FaceSource::A) continue;
     areaA += area;
-    for (int k = s; k < e; ++k) {
-      const int from = out.faceVertices[k];
-      const int to = out.faceVertices[k + 1 < e ? k + 1 : s];
-      for (int h = ws.heStart[to]; h < ws.heStart[to + 1]; ++h) {
-        if (ws.heTo[h] != from) continue;
-        if (out.faceSource[ws.heFace[h]] == FaceSource::B) out.boundary.push_back({out.vertices[from], out.vertices[to]});
-        break;
-      }
-    }
+    for (int k = s; k < e; ++k)
+      if (nbr[k] == FaceSource::B)
+        out.boundary.push_back({out.vertices[ws.remap[fv[k]]], out.vertices[ws.remap[fv[k + 1 < e ? k + 1 : s]]]});
   }
-  chooseNormal(out, areaA, areaAll.norm(), pa.apply(vertexMean(a)), pb.apply(vertexMean(b)));
+  chooseNormal(out, pa.rotate(areaA), areaAll, pa.apply(vertexMean(a)), pb.apply(vertexMean(b)));
 }
 
 Vec3 vertexMean(const ConvexPolyhedron& p) {
@@ -170,10 +142,12 @@ int clipByPlane(IntersectWorkspace& ws, int cur, const Plane& pl, int origin, do
   const int nxt = 1 - cur;
   auto& ofs = ws.faceStart[nxt];
   auto& ofv = ws.faceVerts[nxt];
+  auto& onb = ws.edgeNeighbour[nxt];
   auto& osrc = ws.faceSource[nxt];
   auto& oorg = ws.faceOrigin[nxt];
   ofs.clear();
   ofv.clear();
+  onb.clear();
   osrc.clear();
   oorg.clear();
   ofs.push_back(0);
@@ -182,10 +156,11 @@ int clipByPlane(IntersectWorkspace& ws, int cur, const Plane& pl, int origin, do
   ws.newId.clear();
   ws.capFrom.clear();
   ws.capTo.clear();
+  ws.capSlot.clear();
+  ws.capNeighbour.clear();
 
-  auto cutPoint = [&](int u, int v) {
-    const int in = ws.dist[u] < 0.0 ? u : v;
-    const int out = in == u ? v : u;
+  // Each cut point is made once per edge, keyed by (inside, outside) vertex, so both faces share it.
+  auto cutPoint = [&](int in, int out) {
     for (size_t k = 0; k < ws.newId.size(); ++k)
       if (ws.newKeyIn[k] == in && ws.newKeyOut[k] == out) return ws.newId[k];
     const double di = ws.dist[in], dout = ws.dist[out];
@@ -199,22 +174,37 @@ int clipByPlane(IntersectWorkspace& ws, int cur, const Plane& pl, int origin, do
     return id;
   };
 
-  const auto& fs = ws.faceStart[cur];
-  const auto& fv = ws.faceVerts[cur];
-  const int nf = static_cast<int>(fs.size()) - 1;
+  const int* fs = ws.faceStart[cur].data();
+  const int* fv = ws.faceVerts[cur].data();
+  const FaceSource* nb = ws.edgeNeighbour[cur].data();
+  const int nf = static_cast<int>(ws.faceStart[cur].size()) - 1;
   for (int f = 0; f < nf; ++f) {
     const int s = fs[f], e = fs[f + 1];
     const int start = static_cast<int>(ofv.size());
+    bool allOn = true;
+    // Every emitted vertex starts an edge that runs along the input edge it came from, unless it is
+    // followed by another point in the plane (handled below).
     for (int k = s; k < e; ++k) {
       const int u = fv[k];
       const int v = fv[k + 1 < e ? k + 1 : s];
       const double du = ws.dist[u], dv = ws.dist[v];
-      if (du <= 0.0) ofv.push_back(u);
-      if ((du < 0.0 && dv > 0.0) || (du > 0.0 && dv < 0.0)) ofv.push_back(cutPoint(u, v));
+      if (du <= 0.0) {
+        ofv.push_back(u);
+        onb.push_back(nb[k]);
+        allOn &= du == 0.0;
+        if (du < 0.0 && dv > 0.0) {
+          ofv.push_back(cutPoint(u, v));
+          onb.push_back(nb[k]);  // provisional: the edge from an exit point runs in the plane
+        }
+      } else if (dv < 0.0) {
+        ofv.push_back(cutPoint(v, u));
+        onb.push_back(nb[k]);
+      }
     }
     const int end = static_cast<int>(ofv.size());
     if (end - start < 3) {
       ofv.resize(start);
+      onb.resize(start);
       continue;
     }
     ofs.push_back(end);
@@ -222,8 +212,6 @@ int clipByPlane(IntersectWorkspace& ws, int cur, const Plane& pl, int origin, do
     oorg.push_back(ws.faceOrigin[cur][f]);
     // Edges of this face that lie in the cutting plane border the hole the cap must fill; a face lying
     // wholly in the plane borders no hole.
-    bool allOn = true;
-    for (int k = start; k < end && allOn; ++k) allOn = ws.dist[ofv[k]] == 0.0;
     if (allOn) continue;
     for (int k = start; k < end; ++k) {
       const int x = ofv[k];
@@ -231,43 +219,49 @@ int clipByPlane(IntersectWorkspace& ws, int cur, const Plane& pl, int origin, do
       if (ws.dist[x] == 0.0 && ws.dist[y] == 0.0) {
         ws.capFrom.push_back(y);  // the cap runs the shared edge the other way
         ws.capTo.push_back(x);
+        ws.capSlot.push_back(k);
+        ws.capNeighbour.push_back(ws.faceSource[cur][f]);
       }
     }
   }
+  const size_t nc = ws.capFrom.size();
   // Hole edges seen from both sides belong to an edge already in the plane, not to the hole.
-  for (size_t i = 0; i < ws.capFrom.size(); ++i) {
-    for (size_t j = i + 1; j < ws.capFrom.size(); ++j) {
-      if (ws.capFrom[i] == ws.capTo[j] && ws.capTo[i] == ws.capFrom[j] && ws.capFrom[i] >= 0) {
+  for (size_t i = 0; i < nc; ++i) {
+    if (ws.capFrom[i] < 0) continue;
+    for (size_t j = i + 1; j < nc; ++j) {
+      if (ws.capFrom[i] == ws.capTo[j] && ws.capTo[i] == ws.capFrom[j]) {
         ws.capFrom[i] = ws.capTo[i] = ws.capFrom[j] = ws.capTo[j] = -1;
         break;
       }
     }
   }
+  // What remains borders the new cap, a B-face.
+  for (size_t i = 0; i < nc; ++i)
+    if (ws.capFrom[i] >= 0) onb[ws.capSlot[i]] = FaceSource::B;
   // Chain the hole edges into cap polygons.
-  for (size_t i = 0; i < ws.capFrom.size(); ++i) {
+  for (size_t i = 0; i < nc; ++i) {
     if (ws.capFrom[i] < 0) continue;
     const int start = static_cast<int>(ofv.size());
     const int first = ws.capFrom[i];
-    int cursor = static_cast<int>(i);
+    size_t cursor = i;
     bool closed = false;
-    for (size_t guard = 0; guard <= ws.capFrom.size(); ++guard) {
+    for (size_t guard = 0; guard <= nc; ++guard) {
       ofv.push_back(ws.capFrom[cursor]);
+      onb.push_back(ws.capNeighbour[cursor]);
       const int to = ws.capTo[cursor];
       ws.capFrom[cursor] = -1;
       if (to == first) {
         closed = true;
         break;
       }
-      cursor = -1;
-      for (size_t j = 0; j < ws.capFrom.size(); ++j)
-        if (ws.capFrom[j] == to) {
-          cursor = static_cast<int>(j);
-          break;
-        }
-      if (cursor < 0) break;
+      size_t j = 0;
+      while (j < nc && ws.capFrom[j] != to) ++j;
+      if (j == nc) break;
+      cursor = j;
     }
     if (!closed || static_cast<int>(ofv.size()) - start < 3) {
       ofv.resize(start);
+      onb.resize(start);
       continue;
     }
     ofs.push_back(static_cast<int>(ofv.size()));
@@ -293,6 +287,7 @@ void intersectClip(const ConvexPolyhedron& a, const Pose& pa, const ConvexPolyhe
   ws.faceStart[0].assign(a.faceStart.begin(), a.faceStart.end());
   ws.faceVerts[0].assign(a.faceVertices.begin(), a.faceVertices.end());
   ws.faceSource[0].assign(a.planes.size(), FaceSource::A);
+  ws.edgeNeighbour[0].assign(a.faceVertices.size(), FaceSource::A);
   ws.faceOrigin[0].resize(a.planes.size());
   std::iota(ws.faceOrigin[0].begin(), ws.faceOrigin[0].end(), 0);
 
@@ -314,10 +309,26 @@ void intersectClip(const ConvexPolyhedron& a, const Pose& pa, const ConvexPolyhe
     return ws.key[x] > ws.key[y] || (ws.key[x] == ws.key[y] && x < y);
   });
 
+  // A bounding sphere of what is left lets most planes be skipped without touching the vertices.
+  Vec3 sc = center;
+  double sr = scale;
   int cur = 0;
   for (int j : ws.order) {
-    cur = clipByPlane(ws, cur, ws.planesB[j], j, eps);
-    if (cur < 0) break;
+    if (ws.planesB[j].signedDistance(sc) + sr <= eps) continue;
+    const int next = clipByPlane(ws, cur, ws.planesB[j], j, eps);
+    if (next < 0) {
+      cur = -1;
+      break;
+    }
+    if (next != cur) {
+      cur = next;
+      sc.setZero();
+      for (int v : ws.live) sc += ws.pos[v];
+      sc /= static_cast<double>(ws.live.size());
+      double r2 = 0.0;
+      for (int v : ws.live) r2 = std::max(r2, (ws.pos[v] - sc).squaredNorm());
+      sr = std::sqrt(r2);
+    }
   }
   if (cur < 0) {
     ws.faceStart[0].assign(1, 0);

@@ -139,6 +139,18 @@ void intersectDual(const ConvexPolyhedron& a, const Pose& pa, const ConvexPolyhe
     ws.faceSource[0].push_back(fromA ? FaceSource::A : FaceSource::B);
     ws.faceOrigin[0].push_back(fromA ? bestPlane : bestPlane - static_cast<int>(pla.size()));
   }
+  // The face across each edge, from the hull's edge list.
+  ws.edgeNeighbour[0].assign(inter.faceVertices.size(), FaceSource::A);
+  for (const Edge& e : inter.edges) {
+    for (int side = 0; side < 2; ++side) {
+      const int f = side ? e.f1 : e.f0, other = side ? e.f0 : e.f1;
+      const int from = side ? e.v1 : e.v0, to = side ? e.v0 : e.v1;
+      auto fv = inter.face(f);
+      for (size_t k = 0; k < fv.size(); ++k)
+        if (fv[k] == from && fv[(k + 1) % fv.size()] == to)
+          ws.edgeNeighbour[0][inter.faceStart[f] + k] = ws.faceSource[0][other];
+    }
+  }
   finishIntersection(ws, 0, a, pa, b, pb, out);
 }
 

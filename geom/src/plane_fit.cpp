@@ -26,12 +26,18 @@ PlaneFit fitPlane(std::span<const Segment> segments) {
   if (!(w > 0.0)) return fit;
   const Vec3 mean = first / w;
   const Mat3 scatter = second - w * mean * mean.transpose();
-  Eigen::SelfAdjointEigenSolver<Mat3> es(scatter);
+  // The closed-form solver is ~5x faster than the iterative one and accurate to round-off of the
+  // largest eigenvalue, ample for the smallest eigenvector of a well-separated spectrum.
+  Eigen::SelfAdjointEigenSolver<Mat3> es;
+  es.computeDirect(scatter);
   fit.eigenvalues = es.eigenvalues();
   fit.point = ref + mean;
   fit.normal = es.eigenvectors().col(0).normalized();
-  // Collinear segments (second eigenvalue ~ 0) leave the plane free to turn about their line.
-  fit.ok = fit.eigenvalues[1] > 1e-12 * fit.eigenvalues[2] && fit.normal.allFinite();
+  // Collinear segments (rank-one scatter) leave the plane free to turn about their line. The sum of the
+  // principal 2x2 minors, (tr^2 - |S|^2)/2 >= l1*l2, tests that without trusting the small eigenvalues.
+  const double tr = scatter.trace();
+  const double minors = 0.5 * (tr * tr - scatter.squaredNorm());
+  fit.ok = minors > 1e-10 * tr * tr && fit.normal.allFinite();
   return fit;
 }
 

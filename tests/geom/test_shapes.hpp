@@ -1,10 +1,11 @@
 // Shapes for the geom tests, built without the code under test where it matters: boxes from their
 // corners, and Voronoi-like random polyhedra as the intersection of random half-spaces (vertices found
-// by brute-force triple-plane intersection, then the hull).
+// by brute-force triple-plane intersection, faces by the vertices on each plane: no hull code).
 #pragma once
 
 #include "ballast/geom/polyhedron.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -28,13 +29,13 @@ inline Quat randomRotation(std::mt19937_64& rng) {
 
 // About `faces` random planes tangent to an ellipsoid of semi-axes `axes` (jittered): Voronoi-like cells
 // with ~15 polygonal faces when faces ~ 15.
-inline ConvexPolyhedron randomGrain(std::mt19937_64& rng, int faces = 15, Vec3 axes = Vec3(0.02, 0.018, 0.015)) {
+inline ConvexPolyhedron randomGrain(std::mt19937_64& rng, int planeCount = 15, Vec3 axes = Vec3(0.02, 0.018, 0.015)) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::normal_distribution<double> g;
   for (;;) {
     std::vector<Vec3> n;
     std::vector<double> d;
-    for (int i = 0; i < faces; ++i) {
+    for (int i = 0; i < planeCount; ++i) {
       Vec3 v(g(rng), g(rng), g(rng));
       v.normalize();
       n.push_back(v);
@@ -53,6 +54,7 @@ inline ConvexPolyhedron randomGrain(std::mt19937_64& rng, int faces = 15, Vec3 a
       }
     std::vector<Vec3> pts;
     const size_t m = n.size();
+    const double tol = 1e-12 * big;
     for (size_t i = 0; i < m; ++i)
       for (size_t j = i + 1; j < m; ++j)
         for (size_t k = j + 1; k < m; ++k) {
@@ -63,11 +65,29 @@ inline ConvexPolyhedron randomGrain(std::mt19937_64& rng, int faces = 15, Vec3 a
           if (std::abs(A.determinant()) < 1e-9) continue;
           const Vec3 x = A.inverse() * Vec3(d[i], d[j], d[k]);
           bool inside = true;
-          for (size_t l = 0; l < m && inside; ++l) inside = n[l].dot(x) <= d[l] + 1e-12 * big;
-          if (inside) pts.push_back(x);
+          for (size_t l = 0; l < m && inside; ++l) inside = n[l].dot(x) <= d[l] + tol;
+          bool seen = false;
+          for (const Vec3& p : pts) seen = seen || (p - x).norm() < 1e3 * tol;
+          if (inside && !seen) pts.push_back(x);
         }
+    // Faces: the vertices on each plane, counter-clockwise about its normal (no hull code involved).
+    std::vector<std::vector<int>> faces;
+    for (size_t l = 0; l < m; ++l) {
+      std::vector<int> ids;
+      Vec3 c = Vec3::Zero();
+      for (size_t v = 0; v < pts.size(); ++v)
+        if (std::abs(n[l].dot(pts[v]) - d[l]) < 1e3 * tol) ids.push_back(static_cast<int>(v)), c += pts[v];
+      if (ids.size() < 3) continue;
+      c /= static_cast<double>(ids.size());
+      const Vec3 e1 = n[l].unitOrthogonal(), e2 = n[l].cross(e1);
+      std::sort(ids.begin(), ids.end(), [&](int x, int y) {
+        return std::atan2((pts[x] - c).dot(e2), (pts[x] - c).dot(e1)) < std::atan2((pts[y] - c).dot(e2), (pts[y] - c).dot(e1));
+      });
+      faces.push_back(ids);
+    }
     try {
-      ConvexPolyhedron p = convexHull(pts);
+      ConvexPolyhedron p = fromFaces(pts, faces);
+      if (p.vertexCount() - p.edgeCount() + p.faceCount() != 2) continue;  // a degenerate draw
       return toPrincipalFrame(p).shape;
     } catch (const GeomError&) {
       // rare degenerate draw: try again

@@ -67,14 +67,16 @@ struct IntersectWorkspace {
   std::vector<double> dist;        // signed distances to the current plane
   std::vector<int> faceStart[2], faceVerts[2], faceOrigin[2];
   std::vector<FaceSource> faceSource[2];
+  std::vector<FaceSource> edgeNeighbour[2];  // per faceVerts entry: source of the face across the edge
+                                             // that starts there
   std::vector<int> live;           // vertex ids referenced by the current polyhedron
   std::vector<int> remap;          // old -> compact vertex id
   std::vector<int> newKeyIn, newKeyOut, newId;  // cut points of the current pass, keyed by edge
-  std::vector<int> capFrom, capTo;              // hole edges of the current pass
+  std::vector<int> capFrom, capTo, capSlot;     // hole edges of the current pass, slot in faceVerts
+  std::vector<FaceSource> capNeighbour;
   std::vector<int> order;          // plane order
   std::vector<double> key;
   std::vector<Plane> planesB;      // B's planes in A's frame
-  std::vector<int> heFrom, heTo, heFace, heStart, heNext;  // half-edge matching for boundary segments
 };
 
 // Intersection into `out`, reusing the buffers of `out` and `ws`.
