@@ -1,0 +1,67 @@
+// Narrow phase of one candidate pair with its persistent cache (the paper's section 3.1 and 3.2):
+//   1. the cached separating plane of the last step (one support test of each grain);
+//   2. for a pair that touched last step, the last intersection centroid: if it is still strictly inside
+//      both grains they overlap and the separation search is skipped;
+//   3. otherwise the full separation test (faces of A, faces of B, edge pairs), caching the plane found;
+//   4. the intersection polyhedron: volume, centroid and the boundary-fit normal.
+#pragma once
+
+#include "ballast/geom/intersection.hpp"
+#include "ballast/geom/separation.hpp"
+
+#include <cstdint>
+
+namespace ballast::contact {
+
+using geom::Vec3;
+
+// One touching pair (or grain-wall contact) of this step. Convention: the force on B is
+// +kn * volume * normal, the force on A its opposite. For grain pairs a < b are body ids; for wall
+// contacts a is the wall index and b the body id, and normal points from the wall into the domain.
+struct ContactGeometry {
+  int a = -1;
+  int b = -1;
+  bool isWall = false;
+  bool isNew = false;    // not touching in the previous step
+  int age = 0;           // consecutive earlier steps this contact has touched
+  int shearSlot = -1;    // the solver's shear-history handle, -1 until it sets one
+  double volume = 0.0;   // overlap volume, m^3
+  Vec3 point = Vec3::Zero();   // centroid of the overlap, world
+  Vec3 normal = Vec3::Zero();  // unit, from A towards B
+  geom::NormalSource normalSource = geom::NormalSource::None;
+};
+
+// Persistent state of one candidate pair, kept while the broad phase reports the pair.
+struct PairState {
+  geom::SeparationWitness witness;  // separating plane of the last step (kind None while touching)
+  Vec3 lastCentroid = Vec3::Zero(); // intersection centroid of the last step, world
+  bool touching = false;
+  int age = 0;
+  int shearSlot = -1;
+};
+
+// How the narrow phase decided (for statistics and tests).
+enum class NarrowOutcome : std::uint8_t {
+  CachedWitness,   // the cached plane still separates
+  NewWitness,      // separated by a plane from the full search (now cached)
+  Touching,        // positive intersection volume
+  ZeroVolume,      // no separating plane but no volume either (touching faces); not a contact
+};
+
+struct NarrowPhaseWorkspace {
+  geom::Intersection intersection;
+  geom::IntersectWorkspace intersect;
+};
+
+struct NarrowOptions {
+  geom::IntersectMethod method = geom::IntersectMethod::Clip;
+  bool useCentroidHint = true;  // step 2 above
+};
+
+// Runs the steps above and updates `state`. When the outcome is Touching, `out` holds volume, point,
+// normal, normalSource, isNew, age and shearSlot (a and b are left to the caller).
+NarrowOutcome collide(const geom::ConvexPolyhedron& a, const geom::Pose& pa, const geom::ConvexPolyhedron& b,
+                      const geom::Pose& pb, PairState& state, NarrowPhaseWorkspace& ws, ContactGeometry& out,
+                      const NarrowOptions& options = {});
+
+}  // namespace ballast::contact

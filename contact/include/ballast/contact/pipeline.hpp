@@ -1,0 +1,109 @@
+// The contact pipeline of one time step: fattened boxes -> sort-and-sweep -> per-pair cache and narrow
+// phase -> grain-wall overlaps. Bodies are the solver's non-negative ids; shapes are shared, immutable
+// and referenced by index. Once warm, a step allocates nothing unless the pair or contact lists outgrow
+// their capacity.
+#pragma once
+
+#include "ballast/contact/broad_phase.hpp"
+#include "ballast/contact/narrow_phase.hpp"
+#include "ballast/contact/walls.hpp"
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace ballast::contact {
+
+struct PipelineOptions {
+  // Boxes are fattened by this much (m) and refitted only when the grain may have left its fat box;
+  // larger margins mean fewer broad-phase updates and more candidate pairs.
+  double margin = 0.0;
+  NarrowOptions narrow;
+};
+
+// A contact of the previous step that no longer touches: the solver frees its shear history.
+struct EndedContact {
+  int a = -1, b = -1;  // as in ContactGeometry
+  bool isWall = false;
+  int shearSlot = -1;
+};
+
+struct PipelineStats {
+  int bodies = 0;
+  int refitted = 0;          // boxes recomputed this step
+  int candidatePairs = 0;    // broad-phase pairs
+  int touchingPairs = 0;
+  int wallContacts = 0;
+  int cachedWitness = 0, newWitness = 0, zeroVolume = 0;  // narrow-phase outcomes of the separated pairs
+  double broadSeconds = 0.0, narrowSeconds = 0.0, wallSeconds = 0.0;
+};
+
+class ContactPipeline {
+ public:
+  // `shapes` must outlive the pipeline and stay unchanged.
+  explicit ContactPipeline(std::span<const geom::ConvexPolyhedron> shapes, PipelineOptions options = {});
+
+  void addBody(int id, int shape, const geom::Pose& pose);
+  void removeBody(int id);
+  bool hasBody(int id) const { return broad_.contains(id); }
+  int addWall(const Wall& wall);
+  Wall& wall(int index) { return walls_[index]; }  // e.g. to move the loading plate
+  const Wall& wall(int index) const { return walls_[index]; }
+  int wallCount() const { return static_cast<int>(walls_.size()); }
+
+  // One step: `poses[id]` is the pose of body id (entries of absent ids are ignored).
+  void update(std::span<const geom::Pose> poses);
+
+  // Touching grain pairs, sorted by (a, b); then grain-wall contacts sorted by (wall, body).
+  std::span<const ContactGeometry> contacts() const { return contacts_; }
+  std::span<const ContactGeometry> wallContacts() const { return wallContacts_; }
+  std::span<const EndedContact> ended() const { return ended_; }
+  std::span<const BodyPair> candidatePairs() const { return broad_.pairs(); }
+  // Stores the solver's shear-history handle with contact i of contacts() / wallContacts() of this step.
+  void setShearSlot(int contactIndex, int slot) { pairs_[contactPair_[contactIndex]].state.shearSlot = slot; }
+  void setWallShearSlot(int contactIndex, int slot) { wallStates_[wallContactState_[contactIndex]].shearSlot = slot; }
+
+  const PipelineStats& stats() const { return stats_; }
+  const SweepAndPrune& broadPhase() const { return broad_; }
+
+ private:
+  struct Body {
+    int shape = -1;
+    double radius = 0.0;  // bounding radius about the shape origin
+    geom::Pose fitted;    // pose when the fat box was last computed
+  };
+  struct Pair {
+    BodyPair key;
+    PairState state;
+  };
+  struct WallState {
+    bool touching = false;
+    int age = 0;
+    int shearSlot = -1;
+  };
+  void syncPairs();
+  void refit(int id, const geom::Pose& pose);
+
+  std::span<const geom::ConvexPolyhedron> shapes_;
+  std::vector<double> shapeRadius_;
+  PipelineOptions options_;
+  SweepAndPrune broad_;
+  std::vector<Body> bodies_;  // by id
+  std::vector<int> ids_;      // present ids, ascending
+  bool idsDirty_ = false;
+  std::vector<int> removed_;  // ids removed since the last update
+  std::vector<std::uint8_t> removedFlag_;
+  std::vector<Wall> walls_;
+  std::vector<WallState> wallStates_;  // wall * stride + id
+  int wallStride_ = 0;
+  std::vector<Pair> pairs_, nextPairs_;  // aligned with broad_.pairs()
+  std::uint64_t pairsVersion_ = ~std::uint64_t{0};
+  std::vector<ContactGeometry> contacts_, wallContacts_;
+  std::vector<int> contactPair_, wallContactState_;
+  std::vector<EndedContact> ended_;
+  NarrowPhaseWorkspace narrowWs_;
+  WallWorkspace wallWs_;
+  PipelineStats stats_;
+};
+
+}  // namespace ballast::contact

@@ -1,0 +1,67 @@
+// Walls of the container: a half-space bounded by an infinite plane, and the inside of a vertical
+// circular cylinder. A grain's overlap with a wall is the part of the grain outside the allowed region:
+// its volume, its centroid, and the wall normal there, pointing from the wall into the domain (so the
+// force pushing the grain back in is +kn * volume * normal).
+#pragma once
+
+#include "ballast/geom/polyhedron.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace ballast::contact {
+
+using geom::Vec3;
+
+enum class WallKind : std::uint8_t { Plane, Cylinder };
+
+struct Wall {
+  WallKind kind = WallKind::Plane;
+  Vec3 point = Vec3::Zero();      // plane: a point on it; cylinder: a point on the (vertical, z) axis
+  Vec3 normal = Vec3::UnitZ();    // plane: unit, pointing into the domain; unused for the cylinder
+  double radius = 0.0;            // cylinder: the domain is (x-px)^2 + (y-py)^2 <= radius^2
+  int material = 0;               // the wall's own material id (steel in the oedometer)
+
+  static Wall plane(const Vec3& point, const Vec3& inwardNormal, int material = 0) {
+    return {WallKind::Plane, point, inwardNormal.normalized(), 0.0, material};
+  }
+  static Wall cylinder(const Vec3& axisPoint, double radius, int material = 0) {
+    return {WallKind::Cylinder, axisPoint, Vec3::UnitZ(), radius, material};
+  }
+};
+
+struct WallOverlap {
+  double volume = 0.0;          // m^3; 0 when the grain is inside the domain
+  Vec3 centroid = Vec3::Zero(); // world
+  Vec3 normal = Vec3::Zero();   // unit, from the wall into the domain, at the centroid
+};
+
+// Reused scratch space so that the overlap routines allocate nothing once warm.
+struct WallWorkspace {
+  std::vector<Vec3> world;
+  std::vector<double> h;
+  std::vector<int> faces;
+  std::vector<double> breaks;
+};
+
+// Exact: every face of the grain is clipped to the far side of the plane and the pieces are summed as
+// tetrahedra with their apex on the plane (the cap contributes nothing then).
+WallOverlap planeOverlap(const geom::ConvexPolyhedron& shape, const geom::Pose& pose, const Wall& wall,
+                         WallWorkspace& ws);
+
+// Slice by slice along the axis: the area of each horizontal section outside the circle and its first
+// moments are exact (edge triangles minus circular sectors); the integral over z is 5-point
+// Gauss-Legendre on each interval between vertex heights and heights where an edge crosses the
+// cylinder, where the section area is smooth. No polygonal facets: the result is invariant under
+// rotation about the axis. Volume error below 3e-5 relative for paper-sized grains (docs/contact.md).
+WallOverlap cylinderOverlap(const geom::ConvexPolyhedron& shape, const geom::Pose& pose, const Wall& wall,
+                            WallWorkspace& ws);
+
+WallOverlap wallOverlap(const geom::ConvexPolyhedron& shape, const geom::Pose& pose, const Wall& wall,
+                        WallWorkspace& ws);
+
+// Cheap conservative test with the grain's bounding sphere (centre = pose.t, radius about the shape's
+// origin): false means the grain cannot overlap the wall.
+bool mayTouch(const Wall& wall, const geom::Pose& pose, double boundingRadius);
+
+}  // namespace ballast::contact

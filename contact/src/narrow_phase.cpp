@@ -1,0 +1,50 @@
+#include "ballast/contact/narrow_phase.hpp"
+
+namespace ballast::contact {
+
+NarrowOutcome collide(const geom::ConvexPolyhedron& a, const geom::Pose& pa, const geom::ConvexPolyhedron& b,
+                      const geom::Pose& pb, PairState& state, NarrowPhaseWorkspace& ws, ContactGeometry& out,
+                      const NarrowOptions& options) {
+  using Kind = geom::SeparationWitness::Kind;
+  const bool wasTouching = state.touching;
+  auto separated = [&](NarrowOutcome o) {
+    state.touching = false;
+    state.age = 0;
+    return o;
+  };
+  if (state.witness.kind != Kind::None && geom::witnessSeparates(a, pa, b, pb, state.witness))
+    return separated(NarrowOutcome::CachedWitness);
+
+  // A centroid strictly inside both grains proves overlap without the O(Ea * Eb) edge search.
+  const bool hintInside = wasTouching && options.useCentroidHint && geom::contains(a, pa, state.lastCentroid, 0.0) &&
+                          geom::contains(b, pb, state.lastCentroid, 0.0);
+  if (!hintInside) {
+    const geom::SeparationResult sep = geom::findSeparation(a, pa, b, pb);
+    if (sep.separated) {
+      state.witness = sep.witness;
+      return separated(NarrowOutcome::NewWitness);
+    }
+  }
+  state.witness = {};
+  geom::IntersectOptions io;
+  io.method = options.method;
+  io.hint = hintInside ? &state.lastCentroid : nullptr;
+  geom::intersect(a, pa, b, pb, ws.intersection, ws.intersect, io);
+  const geom::Intersection& x = ws.intersection;
+  if (!(x.volume > 0.0)) return separated(NarrowOutcome::ZeroVolume);
+
+  if (wasTouching) ++state.age;
+  else state.age = 0;
+  state.touching = true;
+  state.lastCentroid = x.centroid;
+  out.isNew = !wasTouching;
+  out.age = state.age;
+  out.shearSlot = state.shearSlot;
+  out.volume = x.volume;
+  out.point = x.centroid;
+  out.normal = x.normal;
+  out.normalSource = x.normalSource;
+  return NarrowOutcome::Touching;
+}
+
+}  // namespace ballast::contact

@@ -1,0 +1,187 @@
+#include "ballast/contact/pipeline.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <chrono>
+
+namespace ballast::contact {
+namespace {
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+ContactPipeline::ContactPipeline(std::span<const geom::ConvexPolyhedron> shapes, PipelineOptions options)
+    : shapes_(shapes), options_(options) {
+  shapeRadius_.reserve(shapes.size());
+  for (const geom::ConvexPolyhedron& s : shapes) shapeRadius_.push_back(geom::boundingRadius(s));
+}
+
+void ContactPipeline::addBody(int id, int shape, const geom::Pose& pose) {
+  assert(id >= 0 && !broad_.contains(id));
+  assert(shape >= 0 && shape < static_cast<int>(shapes_.size()));
+  if (id >= static_cast<int>(bodies_.size())) {
+    bodies_.resize(id + 1);
+    removedFlag_.resize(id + 1, 0);
+    wallStates_.resize(bodies_.size() * walls_.size());
+  }
+  bodies_[id] = {shape, shapeRadius_[shape], pose};
+  broad_.insert(id, boundingBox(shapes_[shape], pose).inflated(options_.margin));
+  idsDirty_ = true;
+}
+
+void ContactPipeline::removeBody(int id) {
+  assert(broad_.contains(id));
+  broad_.erase(id);
+  removed_.push_back(id);
+  idsDirty_ = true;
+}
+
+int ContactPipeline::addWall(const Wall& wall) {
+  // Re-lay the per-(body, wall) states for the new wall count; walls are set up once, so this is rare.
+  const size_t nw = walls_.size(), nb = bodies_.size();
+  std::vector<WallState> states(nb * (nw + 1));
+  for (size_t id = 0; id < nb; ++id)
+    for (size_t w = 0; w < nw; ++w) states[id * (nw + 1) + w] = wallStates_[id * nw + w];
+  wallStates_.swap(states);
+  walls_.push_back(wall);
+  return static_cast<int>(nw);
+}
+
+void ContactPipeline::refit(int id, const geom::Pose& pose) {
+  Body& body = bodies_[id];
+  // Every point of the grain moved by at most |dt| + 2 sin(angle/2) * radius since the fit.
+  const double rot = 2.0 * (pose.q * body.fitted.q.conjugate()).vec().norm();
+  const double moved = (pose.t - body.fitted.t).norm() + rot * body.radius;
+  if (moved <= options_.margin) return;
+  broad_.setBox(id, boundingBox(shapes_[body.shape], pose).inflated(options_.margin));
+  body.fitted = pose;
+  ++stats_.refitted;
+}
+
+void ContactPipeline::syncPairs() {
+  if (broad_.pairsVersion() == pairsVersion_) return;
+  pairsVersion_ = broad_.pairsVersion();
+  // Both lists are sorted: keep the states of surviving pairs, start new ones, report dropped contacts.
+  nextPairs_.clear();
+  size_t i = 0;
+  auto drop = [&](const Pair& p) {
+    if (p.state.touching) ended_.push_back({p.key.a, p.key.b, false, p.state.shearSlot});
+  };
+  for (const BodyPair& key : broad_.pairs()) {
+    while (i < pairs_.size() && pairs_[i].key < key) drop(pairs_[i++]);
+    if (i < pairs_.size() && pairs_[i].key == key) nextPairs_.push_back(pairs_[i++]);
+    else nextPairs_.push_back({key, {}});
+  }
+  while (i < pairs_.size()) drop(pairs_[i++]);
+  pairs_.swap(nextPairs_);
+}
+
+void ContactPipeline::update(std::span<const geom::Pose> poses) {
+  using Clock = std::chrono::steady_clock;
+  stats_ = {};
+  contacts_.clear();
+  wallContacts_.clear();
+  contactPair_.clear();
+  wallContactState_.clear();
+  ended_.clear();
+  const int nw = static_cast<int>(walls_.size());
+
+  // Removed bodies end their contacts now, so that a new body re-using the id starts afresh.
+  if (!removed_.empty()) {
+    for (int id : removed_) {
+      removedFlag_[id] = 1;
+      for (int w = 0; w < nw; ++w) {
+        WallState& s = wallStates_[static_cast<size_t>(id) * nw + w];
+        if (s.touching) ended_.push_back({w, id, true, s.shearSlot});
+        s = {};
+      }
+    }
+    std::erase_if(pairs_, [&](const Pair& p) {
+      const bool gone = removedFlag_[p.key.a] || removedFlag_[p.key.b];
+      if (gone && p.state.touching) ended_.push_back({p.key.a, p.key.b, false, p.state.shearSlot});
+      return gone;
+    });
+    for (int id : removed_) removedFlag_[id] = 0;
+    removed_.clear();
+  }
+  if (idsDirty_) {
+    ids_.clear();
+    for (int id = 0; id < static_cast<int>(bodies_.size()); ++id)
+      if (broad_.contains(id)) ids_.push_back(id);
+    idsDirty_ = false;
+  }
+  assert(ids_.empty() || ids_.back() < static_cast<int>(poses.size()));
+  stats_.bodies = static_cast<int>(ids_.size());
+
+  const auto t0 = Clock::now();
+  for (int id : ids_) refit(id, poses[id]);
+  broad_.update();
+  stats_.broadSeconds = secondsSince(t0);
+
+  const auto t1 = Clock::now();
+  syncPairs();
+  stats_.candidatePairs = static_cast<int>(pairs_.size());
+  ContactGeometry g;
+  for (size_t i = 0; i < pairs_.size(); ++i) {
+    Pair& p = pairs_[i];
+    const int a = p.key.a, b = p.key.b;
+    const bool was = p.state.touching;
+    const NarrowOutcome o = collide(shapes_[bodies_[a].shape], poses[a], shapes_[bodies_[b].shape], poses[b],
+                                    p.state, narrowWs_, g, options_.narrow);
+    if (o == NarrowOutcome::Touching) {
+      g.a = a;
+      g.b = b;
+      g.isWall = false;
+      contacts_.push_back(g);
+      contactPair_.push_back(static_cast<int>(i));
+      continue;
+    }
+    if (o == NarrowOutcome::CachedWitness) ++stats_.cachedWitness;
+    else if (o == NarrowOutcome::NewWitness) ++stats_.newWitness;
+    else ++stats_.zeroVolume;
+    if (was) {
+      ended_.push_back({a, b, false, p.state.shearSlot});
+      p.state.shearSlot = -1;
+    }
+  }
+  stats_.touchingPairs = static_cast<int>(contacts_.size());
+  stats_.narrowSeconds = secondsSince(t1);
+
+  const auto t2 = Clock::now();
+  for (int w = 0; w < nw; ++w) {
+    const Wall& wall = walls_[w];
+    for (int id : ids_) {
+      const Body& body = bodies_[id];
+      const size_t si = static_cast<size_t>(id) * nw + w;
+      WallState& s = wallStates_[si];
+      WallOverlap ov;
+      if (mayTouch(wall, poses[id], body.radius)) ov = wallOverlap(shapes_[body.shape], poses[id], wall, wallWs_);
+      if (ov.volume > 0.0) {
+        s.age = s.touching ? s.age + 1 : 0;
+        ContactGeometry c;
+        c.a = w;
+        c.b = id;
+        c.isWall = true;
+        c.isNew = !s.touching;
+        c.age = s.age;
+        c.shearSlot = s.shearSlot;
+        c.volume = ov.volume;
+        c.point = ov.centroid;
+        c.normal = ov.normal;
+        s.touching = true;
+        wallContacts_.push_back(c);
+        wallContactState_.push_back(static_cast<int>(si));
+      } else if (s.touching) {
+        ended_.push_back({w, id, true, s.shearSlot});
+        s = {};
+      }
+    }
+  }
+  stats_.wallContacts = static_cast<int>(wallContacts_.size());
+  stats_.wallSeconds = secondsSince(t2);
+}
+
+}  // namespace ballast::contact

@@ -1,0 +1,223 @@
+#include "ballast/contact/walls.hpp"
+#include "ballast/geom/intersection.hpp"
+#include "support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+namespace ballast::contact {
+namespace {
+
+using test::box;
+using test::paperGrain;
+
+TEST(PlaneWall, CubeRestingOnTheFloorCutsASlab) {
+  const double a = 0.04, depth = 0.0013;
+  const auto cube = box(Vec3::Constant(-a / 2), Vec3::Constant(a / 2));
+  // Rotated about the vertical: the cut is still a slab a x a x depth.
+  const geom::Pose pose{geom::Quat(Eigen::AngleAxisd(0.7, Vec3::UnitZ())), Vec3(0.3, -0.2, a / 2 - depth)};
+  WallWorkspace ws;
+  const WallOverlap o = planeOverlap(cube, pose, Wall::plane(Vec3::Zero(), Vec3::UnitZ()), ws);
+  EXPECT_NEAR(o.volume, a * a * depth, 1e-12 * a * a * a);
+  EXPECT_NEAR((o.centroid - Vec3(0.3, -0.2, -depth / 2)).norm(), 0.0, 1e-12);
+  EXPECT_EQ(o.normal, Vec3::UnitZ());
+  // Lifted clear of the floor: nothing.
+  const geom::Pose up{pose.q, Vec3(0.3, -0.2, a / 2 + 1e-9)};
+  EXPECT_EQ(planeOverlap(cube, up, Wall::plane(Vec3::Zero(), Vec3::UnitZ()), ws).volume, 0.0);
+}
+
+TEST(PlaneWall, TetrahedronCornerCutIsASimilarTetrahedron) {
+  const double L = 0.04, s = 0.011;
+  const auto tet = geom::convexHull(std::vector<Vec3>{Vec3::Zero(), Vec3(L, 0, 0), Vec3(0, L, 0), Vec3(0, 0, L)});
+  // Domain x + y + z >= s: the corner at the origin sticks out, volume s^3/6, centroid s/4 (1,1,1).
+  const Wall wall = Wall::plane(Vec3::Constant(s / 3), Vec3::Ones());
+  const geom::Pose pose{geom::Quat(Eigen::AngleAxisd(1.1, Vec3(0.3, -0.5, 0.8).normalized())), Vec3(0.1, 0.2, 0.3)};
+  // Move the wall with the grain so the analytic answer stays in the grain's frame.
+  const Wall moved = Wall::plane(pose.apply(wall.point), pose.rotate(wall.normal));
+  WallWorkspace ws;
+  const WallOverlap o = planeOverlap(tet, pose, moved, ws);
+  EXPECT_NEAR(o.volume, s * s * s / 6, 1e-12 * L * L * L);
+  EXPECT_NEAR((o.centroid - pose.apply(Vec3::Constant(s / 4))).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((o.normal - moved.normal).norm(), 0.0, 1e-15);
+}
+
+TEST(PlaneWall, RandomGrainsAgreeWithTheIntersectionKernel) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  WallWorkspace ws;
+  // The outside half-space as a big box whose top face is the plane.
+  const auto slab = box(Vec3(-1, -1, -2), Vec3(1, 1, 0));
+  for (int k = 0; k < 50; ++k) {
+    const auto g = paperGrain(rng);
+    const geom::Pose pose{test::randomRotation(rng), Vec3(u(rng), u(rng), u(rng)) * 0.02};
+    const Vec3 n = Vec3(u(rng), u(rng), u(rng)).normalized();
+    const Vec3 p = 0.01 * u(rng) * n;
+    const Wall wall = Wall::plane(p, n);
+    const WallOverlap o = planeOverlap(g, pose, wall, ws);
+    // Pose of the slab: its +z maps to n, its origin to p.
+    const geom::Pose slabPose{geom::Quat::FromTwoVectors(Vec3::UnitZ(), n), p};
+    const geom::Intersection x = geom::intersect(slab, slabPose, g, pose);
+    EXPECT_NEAR(o.volume, x.volume, 1e-10 * geom::massProperties(g).volume) << k;
+    if (x.volume > 1e-12) {
+      EXPECT_NEAR((o.centroid - x.centroid).norm(), 0.0, 1e-9) << k;
+    }
+  }
+}
+
+// Fine midpoint quadrature of the volume outside the cylinder in cylindrical coordinates: each ray
+// from the axis at (theta, z) meets the grain in [rin, rout]; the part beyond R contributes
+// (rout^2 - max(rin, R)^2) / 2 dtheta dz. Independent of the slicing in the code under test.
+struct Reference {
+  double volume = 0.0;
+  Vec3 centroid = Vec3::Zero();
+};
+Reference rayQuadrature(const geom::ConvexPolyhedron& g, const geom::Pose& pose, double R, int n) {
+  const auto world = geom::transformed(g, pose);
+  // Every ray through the outside part leaves the grain through a face with a vertex outside: the
+  // first grid spans the (theta, z) box of those faces' vertices.
+  double t0 = 1e9, t1 = -1e9, z0 = 1e9, z1 = -1e9;
+  for (int f = 0; f < world.faceCount(); ++f) {
+    bool out = false;
+    for (int i : world.face(f)) out = out || world.vertices[i].head<2>().norm() > R;
+    if (!out) continue;
+    for (int i : world.face(f)) {
+      const Vec3& v = world.vertices[i];
+      const double t = std::atan2(v.y(), v.x());
+      t0 = std::min(t0, t), t1 = std::max(t1, t), z0 = std::min(z0, v.z()), z1 = std::max(z1, v.z());
+    }
+  }
+  Reference ref;
+  // Two passes: a coarse grid finds the cells with an outside part, the fine grid covers their box
+  // grown by two coarse cells.
+  for (int pass = 0; pass < 2; ++pass) {
+    const int m = pass == 0 ? 200 : n;
+    const double dt = (t1 - t0) / m, dz = (z1 - z0) / m;
+    double vol = 0, mx = 0, my = 0, mz = 0;
+    int i0 = m, i1 = -1, j0 = m, j1 = -1;
+    for (int i = 0; i < m; ++i) {
+      const double t = t0 + (i + 0.5) * dt, c = std::cos(t), s = std::sin(t);
+      for (int j = 0; j < m; ++j) {
+        const double z = z0 + (j + 0.5) * dz;
+        double rin = 0.0, rout = 1e9;
+        for (const geom::Plane& pl : world.planes) {
+          const double a = pl.n.x() * c + pl.n.y() * s, b = pl.d - pl.n.z() * z;  // a r <= b
+          if (a > 0) rout = std::min(rout, b / a);
+          else if (a < 0) rin = std::max(rin, b / a);
+          else if (b < 0) rout = -1.0;
+        }
+        const double ra = std::max(rin, R);
+        if (rout <= ra) continue;
+        i0 = std::min(i0, i), i1 = std::max(i1, i), j0 = std::min(j0, j), j1 = std::max(j1, j);
+        const double w = dt * dz;
+        const double v = 0.5 * (rout * rout - ra * ra) * w;
+        const double mom = (rout * rout * rout - ra * ra * ra) / 3.0 * w;
+        vol += v, mx += mom * c, my += mom * s, mz += v * z;
+      }
+    }
+    ref = {vol, Vec3(mx, my, mz) / vol};
+    if (pass == 0) {
+      const double nt0 = t0 + (i0 - 2) * dt, nt1 = t0 + (i1 + 3) * dt;
+      const double nz0 = z0 + (j0 - 2) * dz, nz1 = z0 + (j1 + 3) * dz;
+      t0 = nt0, t1 = nt1, z0 = nz0, z1 = nz1;
+    }
+  }
+  return ref;
+}
+
+// Places the grain at polar angle phi so that its farthest point is at radius R + depth.
+geom::Pose pressedAgainst(const geom::ConvexPolyhedron& g, const geom::Quat& q, double phi, double z, double R,
+                          double depth) {
+  const Vec3 dir(std::cos(phi), std::sin(phi), 0.0);
+  double lo = 0.0, hi = R + depth;
+  for (int it = 0; it < 100; ++it) {
+    const double rho = 0.5 * (lo + hi);
+    double far = 0.0;
+    for (const Vec3& v : g.vertices) far = std::max(far, (q * v + rho * dir).head<2>().norm());
+    (far > R + depth ? hi : lo) = rho;
+  }
+  return {q, 0.5 * (lo + hi) * dir + Vec3(0, 0, z)};
+}
+
+TEST(CylinderWall, BoxAgainstTheWallMatchesTheAnalyticArea) {
+  const double R = 0.15, x0 = 0.12, x1 = 0.152, y0 = -0.02, y1 = 0.015, h = 0.03;
+  const auto b = box(Vec3(x0, y0, 0), Vec3(x1, y1, h));
+  // Row y: outside from sqrt(R^2 - y^2) to x1 (x0 is inside the circle on every row).
+  auto F = [&](double y) { return 0.5 * (y * std::sqrt(R * R - y * y) + R * R * std::asin(y / R)); };
+  const double exact = h * (x1 * (y1 - y0) - (F(y1) - F(y0)));
+  WallWorkspace ws;
+  const WallOverlap o = cylinderOverlap(b, {}, Wall::cylinder(Vec3::Zero(), R), ws);
+  EXPECT_NEAR(o.volume / exact, 1.0, 1e-9);
+  EXPECT_NEAR(o.centroid.z(), h / 2, 1e-12);
+  EXPECT_GT(o.centroid.x(), std::sqrt(R * R - y1 * y1));
+  EXPECT_NEAR(o.normal.dot(-Vec3(o.centroid.x(), o.centroid.y(), 0).normalized()), 1.0, 1e-12);  // inward, radial
+}
+
+TEST(CylinderWall, PaperGrainsWithinHalfAPercentOfFineQuadrature) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> angle(-std::numbers::pi, std::numbers::pi);
+  const double R = 0.15;
+  WallWorkspace ws;
+  double worstVolume = 0.0, worstCentroid = 0.0;
+  for (int k = 0; k < 6; ++k) {
+    const auto g = paperGrain(rng);
+    const geom::Quat q = test::randomRotation(rng);
+    for (double depth : {0.0002, 0.001, 0.004}) {
+      const geom::Pose pose = pressedAgainst(g, q, angle(rng), 0.05, R, depth);
+      const WallOverlap o = cylinderOverlap(g, pose, Wall::cylinder(Vec3(0, 0, 0.3), R), ws);
+      const Reference ref = rayQuadrature(g, pose, R, 1500);
+      const double err = std::abs(o.volume / ref.volume - 1.0);
+      const double cerr = (o.centroid - ref.centroid).norm();
+      worstVolume = std::max(worstVolume, err);
+      worstCentroid = std::max(worstCentroid, cerr);
+      EXPECT_LT(err, 0.005) << "grain " << k << " depth " << depth;  // the requirement
+      EXPECT_LT(err, 5e-4) << "grain " << k << " depth " << depth;   // what it achieves
+      EXPECT_LT(cerr, 1e-5) << "grain " << k << " depth " << depth;
+    }
+  }
+  std::printf("cylinder overlap vs 1500^2 ray quadrature: max relative volume difference %.2e, centroid %.2e m\n",
+              worstVolume, worstCentroid);
+}
+
+TEST(CylinderWall, SmoothAsTheGrainSlidesRoundAndIntoTheWall) {
+  std::mt19937_64 rng(9);
+  const auto g = paperGrain(rng);
+  const geom::Quat q = test::randomRotation(rng);
+  const double R = 0.15;
+  const Wall wall = Wall::cylinder(Vec3::Zero(), R);
+  WallWorkspace ws;
+  const geom::Pose pose = pressedAgainst(g, q, 0.3, 0.0, R, 0.002);
+  const WallOverlap ref = cylinderOverlap(g, pose, wall, ws);
+  ASSERT_GT(ref.volume, 0.0);
+  // Rolling the grain round the axis (no facets): the same volume at every angle, the normal radial.
+  for (int k = 1; k <= 360; ++k) {
+    const geom::Quat turn(Eigen::AngleAxisd(0.0174533 * k + 1e-4 * k, Vec3::UnitZ()));
+    const geom::Pose p{turn * pose.q, turn * pose.t + Vec3(0, 0, 1e-4 * k)};
+    const WallOverlap o = cylinderOverlap(g, p, wall, ws);
+    ASSERT_NEAR(o.volume / ref.volume, 1.0, 1e-12) << k;
+    const Vec3 radial = Vec3(o.centroid.x(), o.centroid.y(), 0).normalized();
+    ASSERT_NEAR(o.normal.dot(-radial), 1.0, 1e-12) << k;
+  }
+  // Pushing it in: dV/ddepth is the area of the grain on the cylinder, continuous, so successive
+  // differences change little.
+  const Vec3 dir(std::cos(0.3), std::sin(0.3), 0);
+  double prevV = 0, prevD = -1;
+  for (int k = 0; k <= 400; ++k) {
+    const geom::Pose p{pose.q, pose.t + 1e-5 * k * dir};
+    const double v = cylinderOverlap(g, p, wall, ws).volume;
+    if (k > 0) {
+      const double d = v - prevV;
+      ASSERT_GT(d, 0.0) << k;
+      if (prevD > 0) {
+        ASSERT_NEAR(d / prevD, 1.0, 0.02) << k;
+      }
+      prevD = d;
+    }
+    prevV = v;
+  }
+}
+
+}  // namespace
+}  // namespace ballast::contact
