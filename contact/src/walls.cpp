@@ -162,49 +162,54 @@ WallOverlap cylinderOverlap(const geom::ConvexPolyhedron& shape, const geom::Pos
 
   // Section at height z: each candidate face contributes the segment from where its boundary (counter-
   // clockwise seen from outside) goes down through z to where it comes back up, which runs counter-
-  // clockwise round the section seen from +z.
-  auto section = [&](double z) {
-    Moments2 m;
-    for (int f : ws.faces) {
-      const auto face = shape.face(f);
-      const int nf = static_cast<int>(face.size());
-      double px = 0, py = 0, qx = 0, qy = 0;
-      int found = 0;
-      for (int k = 0; k < nf && found != 3; ++k) {
-        const Vec3& u = w[face[k]];
-        const Vec3& v = w[face[(k + 1) % nf]];
-        const bool uBelow = u.z() < z, vBelow = v.z() < z;
-        if (uBelow == vBelow) continue;
-        const double t = (z - u.z()) / (v.z() - u.z());
-        const double x = u.x() + t * (v.x() - u.x()), y = u.y() + t * (v.y() - u.y());
-        if (uBelow) {
-          qx = x, qy = y, found |= 2;
-        } else {
-          px = x, py = y, found |= 1;
-        }
-      }
-      if (found == 3) addEdgeOutside(px, py, qx, qy, R, m);
-    }
-    return m;
+  // clockwise round the section seen from +z. Between breaks no vertex height is crossed, so the two
+  // edges each face is cut on, and whether each cut point is outside, are fixed on an interval: they are
+  // found once at its midpoint, and faces whose segment stays inside the circle are dropped.
+  auto cut = [&](const Vec3& u, const Vec3& v, double z, double& x, double& y) {
+    const double t = (z - u.z()) / (v.z() - u.z());
+    x = u.x() + t * (v.x() - u.x()), y = u.y() + t * (v.y() - u.y());
   };
-
   double vol = 0.0, mx = 0.0, my = 0.0, mz = 0.0;
   const double minLength = 1e-12 * span;
+  std::vector<int>& active = ws.active;  // per face: down edge (u, v), up edge (u, v)
   for (size_t k = 0; k + 1 < ws.breaks.size(); ++k) {
     const double z0 = ws.breaks[k], z1 = ws.breaks[k + 1];
     if (!(z1 - z0 > minLength)) continue;
     const double half = 0.5 * (z1 - z0), mid = 0.5 * (z0 + z1);
-    // The set of section vertices outside the circle is fixed on the interval: zero at the midpoint
-    // (the first Gauss node) means zero throughout.
+    active.clear();
+    for (int f : ws.faces) {
+      const auto face = shape.face(f);
+      const int nf = static_cast<int>(face.size());
+      int e[4] = {-1, -1, -1, -1};
+      for (int j = 0; j < nf; ++j) {
+        const int u = face[j], v = face[(j + 1) % nf];
+        const bool uBelow = w[u].z() < mid, vBelow = w[v].z() < mid;
+        if (uBelow == vBelow) continue;
+        if (uBelow) e[2] = u, e[3] = v;
+        else e[0] = u, e[1] = v;
+      }
+      if (e[0] < 0 || e[2] < 0) continue;
+      double px, py, qx, qy;
+      cut(w[e[0]], w[e[1]], mid, px, py);
+      cut(w[e[2]], w[e[3]], mid, qx, qy);
+      if (px * px + py * py <= R2 && qx * qx + qy * qy <= R2) continue;
+      active.insert(active.end(), e, e + 4);
+    }
+    if (active.empty()) continue;
     for (int g = 0; g < 5; ++g) {
       const double z = mid + half * kGaussX[g];
-      const Moments2 s = section(z);
-      if (g == 0 && !(s.area > 0.0)) break;
+      Moments2 m;
+      for (size_t a = 0; a < active.size(); a += 4) {
+        double px, py, qx, qy;
+        cut(w[active[a]], w[active[a + 1]], z, px, py);
+        cut(w[active[a + 2]], w[active[a + 3]], z, qx, qy);
+        addEdgeOutside(px, py, qx, qy, R, m);
+      }
       const double wg = half * kGaussW[g];
-      vol += wg * s.area;
-      mx += wg * s.mx;
-      my += wg * s.my;
-      mz += wg * s.area * z;
+      vol += wg * m.area;
+      mx += wg * m.mx;
+      my += wg * m.my;
+      mz += wg * m.area * z;
     }
   }
   if (!(vol > 0.0)) return {};

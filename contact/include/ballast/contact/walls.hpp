@@ -42,6 +42,7 @@ struct WallWorkspace {
   std::vector<double> h;
   std::vector<int> faces;
   std::vector<double> breaks;
+  std::vector<int> active;
 };
 
 // Exact: every face of the grain is clipped to the far side of the plane and the pieces are summed as
