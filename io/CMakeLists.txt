@@ -4,7 +4,8 @@ add_library(ballast_io
   src/files.cpp
   src/yade_text.cpp
   src/vtu.cpp
+  src/shape_library.cpp
 )
 add_library(ballast::io ALIAS ballast_io)
 target_include_directories(ballast_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(ballast_io PUBLIC ballast::geom PRIVATE ${VTK_LIBRARIES} ballast_warnings)
+target_link_libraries(ballast_io PUBLIC ballast::geom ballast::shapegen PRIVATE ${VTK_LIBRARIES} ballast_warnings)
