@@ -31,23 +31,6 @@ Vec3 newellNormal(const std::vector<Vec3>& v, std::span<const int> f) {
   return n;
 }
 
-// Sorts the vertices of a convex planar polygon counter-clockwise about `normal`.
-void sortCounterClockwise(const std::vector<Vec3>& v, std::vector<int>& ids, const Vec3& normal) {
-  Vec3 c = Vec3::Zero();
-  for (int i : ids) c += v[i];
-  c /= static_cast<double>(ids.size());
-  const Vec3 u = (normal.unitOrthogonal()).normalized();
-  const Vec3 w = normal.cross(u);
-  std::vector<std::pair<double, int>> ang;
-  ang.reserve(ids.size());
-  for (int i : ids) {
-    const Vec3 r = v[i] - c;
-    ang.emplace_back(std::atan2(r.dot(w), r.dot(u)), i);
-  }
-  std::sort(ang.begin(), ang.end());
-  for (size_t k = 0; k < ids.size(); ++k) ids[k] = ang[k].second;
-}
-
 void buildEdges(ConvexPolyhedron& p) {
   std::map<std::pair<int, int>, int> directed;  // (v0, v1) -> face
   for (int f = 0; f < p.faceCount(); ++f) {
@@ -107,82 +90,102 @@ ConvexPolyhedron convexHull(std::span<const Vec3> points, double relTol) {
   CGAL::convex_hull_3(pts.begin(), pts.end(), mesh);
   if (mesh.number_of_faces() < 4) throw GeomError("points are coplanar: no solid hull");
 
-  std::vector<Vec3> hv;
-  std::vector<int> meshToHull(mesh.number_of_vertices() + mesh.number_of_removed_vertices(), -1);
+  // Hull vertices and triangles.
+  std::vector<Vec3> hv(mesh.num_vertices());
   for (auto vd : mesh.vertices()) {
     const Point& q = mesh.point(vd);
-    meshToHull[vd.idx()] = static_cast<int>(hv.size());
-    hv.emplace_back(q.x(), q.y(), q.z());
+    hv[vd.idx()] = Vec3(q.x(), q.y(), q.z());
   }
-  struct Tri {
-    int v[3];
-    Vec3 n;
-    double area;
-  };
-  std::vector<Tri> tris;
+  const size_t nt = mesh.num_faces();
+  std::vector<Vec3> triN(nt);
+  std::vector<double> triArea(nt);
   for (auto fd : mesh.faces()) {
-    Tri t{};
-    int k = 0;
-    for (auto vd : CGAL::vertices_around_face(mesh.halfedge(fd), mesh)) t.v[k++] = meshToHull[vd.idx()];
-    const Vec3 c = (hv[t.v[1]] - hv[t.v[0]]).cross(hv[t.v[2]] - hv[t.v[0]]);
-    t.area = 0.5 * c.norm();
-    t.n = c.normalized();
-    tris.push_back(t);
+    const auto h = mesh.halfedge(fd);
+    const Vec3& p0 = hv[mesh.source(h).idx()];
+    const Vec3& p1 = hv[mesh.target(h).idx()];
+    const Vec3& p2 = hv[mesh.target(mesh.next(h)).idx()];
+    const Vec3 c = (p1 - p0).cross(p2 - p0);
+    triArea[fd.idx()] = 0.5 * c.norm();
+    triN[fd.idx()] = c.normalized();
   }
-  // Merge coplanar triangles, seeding faces with the largest triangles whose normals are the most
-  // reliable.
-  std::vector<int> byArea(tris.size());
-  std::iota(byArea.begin(), byArea.end(), 0);
-  std::stable_sort(byArea.begin(), byArea.end(), [&](int x, int y) { return tris[x].area > tris[y].area; });
-  std::vector<int> faceOf(tris.size(), -1);
-  std::vector<std::vector<int>> faceTris;
-  for (int s : byArea) {
-    if (faceOf[s] >= 0) continue;
-    const Vec3 n = tris[s].n;
-    const double d = n.dot(hv[tris[s].v[0]]);
-    const int f = static_cast<int>(faceTris.size());
-    faceTris.emplace_back();
-    for (size_t t = 0; t < tris.size(); ++t) {
-      if (faceOf[t] >= 0 || tris[t].n.dot(n) < 0.0) continue;
-      bool on = true;
-      for (int k = 0; k < 3 && on; ++k) on = std::abs(n.dot(hv[tris[t].v[k]]) - d) <= tol;
-      if (on) {
-        faceOf[t] = f;
-        faceTris[f].push_back(static_cast<int>(t));
+  // Grow each face from the largest unassigned triangle (the most reliable plane) over adjacent
+  // triangles whose corners lie in its plane; growing over adjacency keeps each face one convex region.
+  std::vector<int> order(nt);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return triArea[x] > triArea[y]; });
+  std::vector<int> faceOf(nt, -1);
+  int nfaces = 0;
+  std::vector<Mesh::Face_index> stack;
+  for (int seed : order) {
+    if (faceOf[seed] >= 0) continue;
+    const Mesh::Face_index sf(static_cast<Mesh::size_type>(seed));
+    const Vec3 n = triN[seed];
+    const double d = n.dot(hv[mesh.target(mesh.halfedge(sf)).idx()]);
+    faceOf[seed] = nfaces;
+    stack.assign(1, sf);
+    while (!stack.empty()) {
+      const auto f = stack.back();
+      stack.pop_back();
+      for (auto h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) {
+        const auto g = mesh.face(mesh.opposite(h));
+        if (g == Mesh::null_face() || faceOf[g.idx()] >= 0 || triN[g.idx()].dot(n) <= 0.0) continue;
+        bool on = true;
+        for (auto v : CGAL::vertices_around_face(mesh.halfedge(g), mesh)) on = on && std::abs(n.dot(hv[v.idx()]) - d) <= tol;
+        if (!on) continue;
+        faceOf[g.idx()] = nfaces;
+        stack.push_back(g);
       }
     }
+    ++nfaces;
   }
-  if (faceTris.size() < 4) throw GeomError("points are (nearly) coplanar: no solid hull");
-  // Vertex sets per face; drop vertices that are not corners (on fewer than three faces).
-  std::vector<std::vector<int>> faceVerts(faceTris.size());
-  std::vector<int> faceCountOfVertex(hv.size(), 0);
-  for (size_t f = 0; f < faceTris.size(); ++f) {
-    auto& fv = faceVerts[f];
-    for (int t : faceTris[f])
-      for (int v : tris[t].v) fv.push_back(v);
-    std::sort(fv.begin(), fv.end());
-    fv.erase(std::unique(fv.begin(), fv.end()), fv.end());
-    for (int v : fv) ++faceCountOfVertex[v];
-  }
-  std::vector<int> newId(hv.size(), -1);
-  std::vector<Vec3> verts;
-  for (size_t v = 0; v < hv.size(); ++v) {
-    if (faceCountOfVertex[v] >= 3) {
-      newId[v] = static_cast<int>(verts.size());
-      verts.push_back(hv[v]);
+  if (nfaces < 4) throw GeomError("points are (nearly) coplanar: no solid hull");
+  // Each face's boundary loop from the halfedges whose opposite triangle belongs to another face; walking
+  // the same halfedges from both sides keeps neighbouring faces consistent.
+  std::vector<std::vector<int>> loops(nfaces);
+  std::vector<char> done(mesh.num_halfedges(), 0);
+  auto faceOfHalfedge = [&](Mesh::Halfedge_index h) { return faceOf[mesh.face(h).idx()]; };
+  for (auto h0 : mesh.halfedges()) {
+    if (done[h0.idx()] || mesh.is_border(h0)) continue;
+    const int f = faceOfHalfedge(h0);
+    if (faceOfHalfedge(mesh.opposite(h0)) == f || !loops[f].empty()) continue;
+    auto h = h0;
+    for (size_t guard = 0; guard <= mesh.num_halfedges(); ++guard) {
+      done[h.idx()] = 1;
+      loops[f].push_back(static_cast<int>(mesh.source(h).idx()));
+      auto nx = mesh.next(h);
+      while (faceOfHalfedge(mesh.opposite(nx)) == f) nx = mesh.next(mesh.opposite(nx));
+      h = nx;
+      if (h == h0) break;
     }
   }
+  // Keep true corners only (on three or more faces); points along an edge or inside a face go.
+  std::vector<int> faceCountOfVertex(hv.size(), 0);
+  for (const auto& l : loops)
+    for (int v : l) ++faceCountOfVertex[v];
+  // Canonical numbering (vertices sorted by coordinates, faces by their vertices) so the result does
+  // not depend on the hull code's internal order.
+  std::vector<int> corners;
+  for (size_t v = 0; v < hv.size(); ++v)
+    if (faceCountOfVertex[v] >= 3) corners.push_back(static_cast<int>(v));
+  std::sort(corners.begin(), corners.end(), [&](int x, int y) {
+    return std::lexicographical_compare(hv[x].data(), hv[x].data() + 3, hv[y].data(), hv[y].data() + 3);
+  });
+  std::vector<int> newId(hv.size(), -1);
+  std::vector<Vec3> verts;
+  for (int v : corners) {
+    newId[v] = static_cast<int>(verts.size());
+    verts.push_back(hv[v]);
+  }
   std::vector<std::vector<int>> faces;
-  for (size_t f = 0; f < faceTris.size(); ++f) {
+  for (const auto& l : loops) {
     std::vector<int> ids;
-    for (int v : faceVerts[f])
+    for (int v : l)
       if (newId[v] >= 0) ids.push_back(newId[v]);
-    if (ids.size() < 3) continue;
-    Vec3 n = Vec3::Zero();
-    for (int t : faceTris[f]) n += tris[t].area * tris[t].n;
-    sortCounterClockwise(verts, ids, n.normalized());
+    if (ids.size() < 3) throw GeomError("hull face lost its corners: points too close to coplanar");
+    std::rotate(ids.begin(), std::min_element(ids.begin(), ids.end()), ids.end());
     faces.push_back(std::move(ids));
   }
+  std::sort(faces.begin(), faces.end());
   return fromFaces(std::move(verts), faces);
 }
 

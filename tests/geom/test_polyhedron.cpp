@@ -124,3 +124,42 @@ TEST(PointInPolyhedron, InsideOutsideAndPose) {
   EXPECT_TRUE(contains(c, Pose{}, Vec3(0.5, 0, 0)));          // on the boundary: inside with margin 0
   EXPECT_FALSE(contains(c, Pose{}, Vec3(0.5, 0, 0), 1e-9));   // but not strictly inside
 }
+
+TEST(ConvexHull, CanonicalWhateverThePointOrder) {
+  std::mt19937_64 rng(21);
+  const ConvexPolyhedron g = test::randomGrain(rng);
+  std::vector<Vec3> pts = g.vertices;
+  const ConvexPolyhedron first = convexHull(pts);
+  for (int k = 0; k < 20; ++k) {
+    std::shuffle(pts.begin(), pts.end(), rng);
+    const ConvexPolyhedron again = convexHull(pts);
+    ASSERT_EQ(again.vertices.size(), first.vertices.size());
+    for (size_t i = 0; i < first.vertices.size(); ++i) EXPECT_EQ(again.vertices[i], first.vertices[i]);
+    EXPECT_EQ(again.faceVertices, first.faceVertices);
+    EXPECT_EQ(again.faceStart, first.faceStart);
+    for (size_t f = 0; f < first.planes.size(); ++f) {
+      EXPECT_EQ(again.planes[f].n, first.planes[f].n);
+      EXPECT_EQ(again.planes[f].d, first.planes[f].d);
+    }
+  }
+}
+
+TEST(ConvexHull, RoundedInputKeepsTheExactHull) {
+  // Vertices rounded to 9 digits, as YADE writes them: faces that are no longer planar are split
+  // rather than flattened, so every input point stays inside or on the solid.
+  std::mt19937_64 rng(4);
+  for (int k = 0; k < 50; ++k) {
+    const ConvexPolyhedron g = test::randomGrain(rng);
+    std::vector<Vec3> pts;
+    for (const Vec3& v : g.vertices) {
+      Vec3 r;
+      for (int i = 0; i < 3; ++i) r[i] = std::stod(std::to_string(v[i]).substr(0, 11));
+      pts.push_back(r);
+    }
+    const ConvexPolyhedron h = convexHull(pts);
+    EXPECT_EQ(h.vertexCount() - h.edgeCount() + h.faceCount(), 2);
+    const double extent = 2.0 * boundingRadius(h, massProperties(h).centroid);
+    for (const Vec3& p : pts)
+      for (const Plane& pl : h.planes) EXPECT_LE(pl.signedDistance(p), 1e-12 * extent);  // the merge tolerance
+  }
+}

@@ -31,9 +31,11 @@ struct ConvexPolyhedron {
 };
 
 // Convex hull of points (CGAL inside), coplanar hull triangles merged into polygonal faces. Points
-// closer than `relTol` times the point cloud's extent to a face plane count as on it.
+// closer than `relTol` times the point cloud's extent to a face plane count as on it: the default only
+// absorbs round-off, so faces of rounded input that are not quite planar stay split into exact triangles
+// and the solid is exactly the hull of the points.
 // Throws GeomError when the points are fewer than four, not finite, or (nearly) coplanar.
-ConvexPolyhedron convexHull(std::span<const Vec3> points, double relTol = 1e-9);
+ConvexPolyhedron convexHull(std::span<const Vec3> points, double relTol = 1e-12);
 
 // Builds faces, planes and edges from vertices and counter-clockwise faces that are known to be a
 // convex polyhedron (no hull computed). Used by the clipping path and by tests.
