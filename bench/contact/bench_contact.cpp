@@ -56,14 +56,10 @@ const Packing& packing() {
     const auto grains = readYade(env ? env : BALLAST_PACKING_FILE);
     Packing out;
     for (const auto& v : grains) {
-      // One grain of the file (id 63) makes convexHull throw at its default tolerance ("an edge has
-      // only one face", reported to geom); a coarser coplanarity tolerance builds it.
-      geom::ConvexPolyhedron hull;
-      try {
-        hull = geom::convexHull(v);
-      } catch (const geom::GeomError&) {
-        hull = geom::convexHull(v, 1e-7);
-      }
+      // YADE writes 9 significant digits, so its polygonal faces are planar only to ~1e-9 of the
+      // grain size: merge within 1e-7 to get YADE's own ~15.5 faces per grain rather than ~50 exact
+      // triangles (the exact hull is what `ballast intersect` uses).
+      const geom::ConvexPolyhedron hull = geom::convexHull(v, 1e-7);
       const geom::PrincipalShape ps = geom::toPrincipalFrame(hull);
       out.shapes.push_back(ps.shape);
       out.poses.push_back(ps.placed);

@@ -109,9 +109,18 @@ void intersectDual(const ConvexPolyhedron& a, const Pose& pa, const ConvexPolyhe
     const Vec3 m = y.fullPivLu().solve(Vec3::Ones());
     if (m.allFinite()) prim.push_back(p + m);
   }
+  // Several dual facets give the same vertex where more than three planes meet: merge those copies,
+  // which differ by round-off only.
+  std::vector<Vec3> merged;
+  const double same = 1e-10 * scale;
+  for (const Vec3& x : prim) {
+    bool dup = false;
+    for (const Vec3& y : merged) dup = dup || (x - y).squaredNorm() <= same * same;
+    if (!dup) merged.push_back(x);
+  }
   ConvexPolyhedron inter;
   try {
-    inter = convexHull(prim);
+    inter = convexHull(merged, 1e-10);
   } catch (const GeomError&) {
     return empty();  // flat or empty: no volume
   }
