@@ -2,6 +2,7 @@
 
 #include "ballast/io/files.hpp"
 
+#include <vtkCellData.h>
 #include <vtkCellType.h>
 #include <vtkDoubleArray.h>
 #include <vtkIdList.h>
