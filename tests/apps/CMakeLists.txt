@@ -1,3 +1,10 @@
+# `ballast intersect` run as a user would: the built executable, its output and exit codes.
+add_executable(apps_intersect_tests test_intersect_cli.cpp)
+target_link_libraries(apps_intersect_tests PRIVATE GTest::gtest_main ballast_warnings)
+target_compile_definitions(apps_intersect_tests PRIVATE BALLAST_EXE="$<TARGET_FILE:ballast>"
+                           BALLAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(apps_intersect_tests ballast)
+gtest_discover_tests(apps_intersect_tests DISCOVERY_TIMEOUT 60)
 
 
 # `ballast shapes`: exit code 2 and a message naming the option for bad parameters, reproducible output.
