@@ -79,6 +79,13 @@ void ContactPipeline::syncPairs() {
   pairs_.swap(nextPairs_);
 }
 
+void ContactPipeline::setWorkers(WorkerPool* pool) {
+  pool_ = pool;
+  const size_t n = pool ? static_cast<size_t>(pool->size()) : 1;
+  narrowWs_.resize(n);
+  wallWs_.resize(n);
+}
+
 void ContactPipeline::update(std::span<const geom::Pose> poses) {
   using Clock = std::chrono::steady_clock;
   stats_ = {};
@@ -124,26 +131,38 @@ void ContactPipeline::update(std::span<const geom::Pose> poses) {
   const auto t1 = Clock::now();
   syncPairs();
   stats_.candidatePairs = static_cast<int>(pairs_.size());
-  ContactGeometry g;
-  for (size_t i = 0; i < pairs_.size(); ++i) {
+  if (results_.size() < pairs_.size()) results_.resize(pairs_.size() + pairs_.size() / 4);
+  // Parallel part: every pair writes only its own state and result slot.
+  auto narrow = [&](int begin, int end, int worker) {
+    NarrowPhaseWorkspace& ws = narrowWs_[worker];
+    for (int i = begin; i < end; ++i) {
+      Pair& p = pairs_[i];
+      PairResult& r = results_[i];
+      r.wasTouching = p.state.touching;
+      r.outcome = collide(shapes_[bodies_[p.key.a].shape], poses[p.key.a], shapes_[bodies_[p.key.b].shape],
+                          poses[p.key.b], p.state, ws, r.g, options_.narrow);
+    }
+  };
+  const int npairs = static_cast<int>(pairs_.size());
+  if (pool_) pool_->forChunks(npairs, 16, narrow);
+  else narrow(0, npairs, 0);
+  // Serial part, in pair order: the contact list and the ended list.
+  for (int i = 0; i < npairs; ++i) {
     Pair& p = pairs_[i];
-    const int a = p.key.a, b = p.key.b;
-    const bool was = p.state.touching;
-    const NarrowOutcome o = collide(shapes_[bodies_[a].shape], poses[a], shapes_[bodies_[b].shape], poses[b],
-                                    p.state, narrowWs_, g, options_.narrow);
-    if (o == NarrowOutcome::Touching) {
-      g.a = a;
-      g.b = b;
-      g.isWall = false;
-      contacts_.push_back(g);
-      contactPair_.push_back(static_cast<int>(i));
+    PairResult& r = results_[i];
+    if (r.outcome == NarrowOutcome::Touching) {
+      r.g.a = p.key.a;
+      r.g.b = p.key.b;
+      r.g.isWall = false;
+      contacts_.push_back(r.g);
+      contactPair_.push_back(i);
       continue;
     }
-    if (o == NarrowOutcome::CachedWitness) ++stats_.cachedWitness;
-    else if (o == NarrowOutcome::NewWitness) ++stats_.newWitness;
+    if (r.outcome == NarrowOutcome::CachedWitness) ++stats_.cachedWitness;
+    else if (r.outcome == NarrowOutcome::NewWitness) ++stats_.newWitness;
     else ++stats_.zeroVolume;
-    if (was) {
-      ended_.push_back({a, b, false, p.state.shearSlot});
+    if (r.wasTouching) {
+      ended_.push_back({p.key.a, p.key.b, false, p.state.shearSlot});
       p.state.shearSlot = -1;
     }
   }
@@ -151,14 +170,26 @@ void ContactPipeline::update(std::span<const geom::Pose> poses) {
   stats_.narrowSeconds = secondsSince(t1);
 
   const auto t2 = Clock::now();
+  const int nids = static_cast<int>(ids_.size());
+  if (wallResults_.size() < ids_.size()) wallResults_.resize(ids_.size());
   for (int w = 0; w < nw; ++w) {
     const Wall& wall = walls_[w];
-    for (int id : ids_) {
-      const Body& body = bodies_[id];
+    auto overlap = [&](int begin, int end, int worker) {
+      for (int k = begin; k < end; ++k) {
+        const int id = ids_[k];
+        const Body& body = bodies_[id];
+        WallOverlap ov;
+        if (mayTouch(wall, poses[id], body.radius)) ov = wallOverlap(shapes_[body.shape], poses[id], wall, wallWs_[worker]);
+        wallResults_[k] = ov;
+      }
+    };
+    if (pool_) pool_->forChunks(nids, 8, overlap);
+    else overlap(0, nids, 0);
+    for (int k = 0; k < nids; ++k) {
+      const int id = ids_[k];
+      const WallOverlap& ov = wallResults_[k];
       const size_t si = static_cast<size_t>(id) * nw + w;
       WallState& s = wallStates_[si];
-      WallOverlap ov;
-      if (mayTouch(wall, poses[id], body.radius)) ov = wallOverlap(shapes_[body.shape], poses[id], wall, wallWs_);
       if (ov.volume > 0.0) {
         s.age = s.touching ? s.age + 1 : 0;
         ContactGeometry c;

@@ -6,6 +6,7 @@
 
 #include "ballast/contact/broad_phase.hpp"
 #include "ballast/contact/narrow_phase.hpp"
+#include "ballast/contact/parallel.hpp"
 #include "ballast/contact/walls.hpp"
 
 #include <cstdint>
@@ -51,6 +52,11 @@ class ContactPipeline {
   const Wall& wall(int index) const { return walls_[index]; }
   int wallCount() const { return static_cast<int>(walls_.size()); }
 
+  // Runs the narrow phase and the wall overlaps on these workers (nullptr: the calling thread alone).
+  // Each pair and each (wall, body) writes its own result slot, and the lists are assembled in order
+  // afterwards, so the output has the same bits for any number of workers. The pool must outlive its use.
+  void setWorkers(WorkerPool* pool);
+
   // One step: `poses[id]` is the pose of body id (entries of absent ids are ignored).
   void update(std::span<const geom::Pose> poses);
 
@@ -60,8 +66,15 @@ class ContactPipeline {
   std::span<const EndedContact> ended() const { return ended_; }
   std::span<const BodyPair> candidatePairs() const { return broad_.pairs(); }
   // Stores the solver's shear-history handle with contact i of contacts() / wallContacts() of this step.
-  void setShearSlot(int contactIndex, int slot) { pairs_[contactPair_[contactIndex]].state.shearSlot = slot; }
-  void setWallShearSlot(int contactIndex, int slot) { wallStates_[wallContactState_[contactIndex]].shearSlot = slot; }
+  // The contact of this step's list gets the slot too.
+  void setShearSlot(int contactIndex, int slot) {
+    pairs_[contactPair_[contactIndex]].state.shearSlot = slot;
+    contacts_[contactIndex].shearSlot = slot;
+  }
+  void setWallShearSlot(int contactIndex, int slot) {
+    wallStates_[wallContactState_[contactIndex]].shearSlot = slot;
+    wallContacts_[contactIndex].shearSlot = slot;
+  }
 
   const PipelineStats& stats() const { return stats_; }
   const SweepAndPrune& broadPhase() const { return broad_; }
@@ -101,8 +114,16 @@ class ContactPipeline {
   std::vector<ContactGeometry> contacts_, wallContacts_;
   std::vector<int> contactPair_, wallContactState_;
   std::vector<EndedContact> ended_;
-  NarrowPhaseWorkspace narrowWs_;
-  WallWorkspace wallWs_;
+  struct PairResult {
+    NarrowOutcome outcome = NarrowOutcome::CachedWitness;
+    bool wasTouching = false;
+    ContactGeometry g;
+  };
+  WorkerPool* pool_ = nullptr;
+  std::vector<NarrowPhaseWorkspace> narrowWs_{1};  // one per worker
+  std::vector<WallWorkspace> wallWs_{1};
+  std::vector<PairResult> results_;     // aligned with pairs_
+  std::vector<WallOverlap> wallResults_;  // aligned with ids_, for the wall being processed
   PipelineStats stats_;
 };
 

@@ -1,0 +1,34 @@
+#include "ballast/solver/time_function.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace ballast::solver {
+
+double TimeFunction::operator()(double t) const {
+  switch (kind) {
+    case Kind::Constant:
+      return value;
+    case Kind::Table: {
+      if (times.empty()) return 0.0;
+      if (t <= times.front()) return values.front();
+      if (t >= times.back()) return values.back();
+      const size_t i = static_cast<size_t>(std::upper_bound(times.begin(), times.end(), t) - times.begin());
+      const double t0 = times[i - 1], t1 = times[i];
+      const double w = t1 > t0 ? (t - t0) / (t1 - t0) : 1.0;
+      return values[i - 1] + w * (values[i] - values[i - 1]);
+    }
+    case Kind::HalfSine:
+    case Kind::Haversine: {
+      if (!(duration > 0.0) || t < start || t > start + duration) return base;
+      const double x = (t - start) / duration;
+      const double shape = kind == Kind::HalfSine ? std::sin(std::numbers::pi * x)
+                                                  : 0.5 * (1.0 - std::cos(2.0 * std::numbers::pi * x));
+      return base + amplitude * shape;
+    }
+  }
+  return 0.0;
+}
+
+}  // namespace ballast::solver

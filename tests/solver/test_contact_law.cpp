@@ -1,0 +1,225 @@
+// The contact law against analytic answers: a cube bouncing face-down on a plane, a block on an inclined
+// plane (stick and slide), a force-driven plate, and the bookkeeping of shear histories.
+#include "support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace ballast::solver {
+namespace {
+
+using test::box;
+using test::material;
+using test::planeWall;
+
+TEST(ContactLaw, CubeDroppedFaceDownBouncesForHalfAPeriodWithItsImpactSpeed) {
+  // Released 0.5 mm above the floor at 1 m/s (a fall from 51 mm) to keep the step count small.
+  const double s = 0.04, kn = 1.5e11, rho = 2600, h = 0.5e-3, v0 = 1.0;
+  SimulationOptions o;
+  o.damping = 0.0;
+  o.gravity = Vec3(0, 0, -9.81);
+  // Grain and floor of the same material: in series, k = kn/2 on the face area.
+  Simulation sim({box(Vec3(s, s, s))}, {material("ballast", kn, kn / 1e5, 0.6, rho)}, o);
+  sim.addWall(planeWall(Vec3::Zero(), Vec3::UnitZ(), 0, "floor"));
+  GrainSpec g;
+  g.pose.t = Vec3(0, 0, 0.5 * s + h);
+  g.velocity = Vec3(0, 0, -v0);
+  sim.addGrain(g);
+  const double m = rho * s * s * s, k = 0.5 * kn * s * s;
+  const double duration = std::numbers::pi * std::sqrt(m / k);
+  sim.setTimeStep(duration / 2000);
+  int first = -1, last = -1;
+  double vIn = 0, vOut = 0, maxEnergyError = 0;
+  for (int i = 0; i < 200000 && (first < 0 || last < 0); ++i) {
+    const double vBefore = sim.bodies().velocity[0].z();
+    sim.step();
+    const bool touching = !sim.wallContacts().empty();
+    if (touching && first < 0) {
+      first = i;
+      vIn = vBefore;
+    }
+    if (touching) {
+      // Stored normal energy vs the spring's k d^2 / 2 with d from the contact's own volume.
+      const double d = sim.wallContacts()[0].volume / (s * s);
+      maxEnergyError = std::max(maxEnergyError, std::abs(sim.energy().elasticNormal - 0.5 * k * d * d));
+    }
+    if (!touching && first >= 0 && last < 0) {
+      last = i;
+      vOut = vBefore;
+    }
+  }
+  ASSERT_GE(first, 0);
+  ASSERT_GT(last, first);
+  const double measured = (last - first) * sim.dt();
+  EXPECT_NEAR(measured / duration, 1.0, 0.01);
+  EXPECT_NEAR(-vOut / vIn, 1.0, 0.01);
+  EXPECT_NEAR(-vIn, std::sqrt(v0 * v0 + 2 * 9.81 * h), 1e-4);
+  EXPECT_LT(maxEnergyError, 0.01 * 0.5 * m * vIn * vIn);
+  // A face-down cube gets no shear and no spin.
+  EXPECT_LT(sim.bodies().angularVelocity[0].norm(), 1e-9);
+  EXPECT_LT(std::abs(sim.bodies().velocity[0].x()), 1e-12);
+}
+
+// A flat block on a plane tilted by theta (gravity turned instead of the plane), started at its static
+// overlap so that the normal force is steady.
+struct Incline {
+  double m = 0;
+  double g = 9.81;
+  std::unique_ptr<Simulation> sim;
+  Incline(double theta, double phi, double damping = 0.0) {
+    const Vec3 size(0.08, 0.08, 0.02);
+    const double kn = 1.5e11, rho = 2600;
+    SimulationOptions o;
+    o.damping = damping;
+    o.gravity = g * Vec3(std::sin(theta), 0, -std::cos(theta));
+    sim = std::make_unique<Simulation>(std::vector{box(size)}, std::vector{material("b", kn, 1.5e6, phi, rho)}, o);
+    sim->addWall(planeWall(Vec3::Zero(), Vec3::UnitZ(), 0, "incline"));
+    m = rho * size.prod();
+    const double k = 0.5 * kn * size.x() * size.y();
+    const double overlap = m * g * std::cos(theta) / k;
+    GrainSpec b;
+    b.pose.t = Vec3(0, 0, 0.5 * size.z() - overlap);
+    sim->addGrain(b);
+    sim->setTimeStep(0.05 * std::sqrt(m / k));
+  }
+};
+
+TEST(ContactLaw, BlockOnAGentleInclineStays) {
+  // Without damping the suddenly loaded shear spring overshoots to twice the static force, so the
+  // block never slips only while 2 tan(theta) < tan(phi): theta = 0.3 (2 x 0.31 < 0.68).
+  const double theta = 0.3, phi = 0.6;
+  Incline in(theta, phi);
+  const int n = static_cast<int>(0.05 / in.sim->dt());
+  double maxSlip = 0;
+  for (int i = 0; i < n; ++i) {
+    in.sim->step();
+    maxSlip = std::max(maxSlip, std::abs(in.sim->bodies().pose[0].t.x()));
+    ASSERT_EQ(in.sim->measures().slidingContacts, 0) << "step " << i;
+  }
+  // Only the shear spring's elastic give: at most twice the static m g sin(theta) / ks.
+  EXPECT_LT(maxSlip, 2.0 * in.m * in.g * std::sin(theta) / (0.5 * 1.5e6) * 1.05);
+  EXPECT_LT(std::abs(in.sim->bodies().velocity[0].x()), 1e-3);
+}
+
+TEST(ContactLaw, DampedBlockJustBelowTheFrictionAngleComesToRest) {
+  const double theta = 0.55, phi = 0.6;  // tan 0.55 = 0.61 < 0.68
+  Incline in(theta, phi, 0.3);
+  for (int i = 0; i < 60000; ++i) in.sim->step();
+  EXPECT_EQ(in.sim->measures().slidingContacts, 0);
+  EXPECT_LT(std::abs(in.sim->bodies().velocity[0].x()), 1e-5);
+  EXPECT_LT(std::abs(in.sim->bodies().pose[0].t.x()), 1e-4);
+}
+
+TEST(ContactLaw, BlockOnASteepInclineSlidesWithCoulombAcceleration) {
+  const double theta = 0.9, phi = 0.6;  // tan 0.9 = 1.26 > tan 0.6
+  Incline in(theta, phi);
+  const double expected = in.g * (std::sin(theta) - std::cos(theta) * std::tan(phi));
+  const int n = static_cast<int>(0.02 / in.sim->dt());
+  for (int i = 0; i < n; ++i) in.sim->step();
+  const double t1 = in.sim->time(), v1 = in.sim->bodies().velocity[0].x();
+  for (int i = 0; i < n; ++i) in.sim->step();
+  const double t2 = in.sim->time(), v2 = in.sim->bodies().velocity[0].x();
+  EXPECT_NEAR((v2 - v1) / (t2 - t1) / expected, 1.0, 0.01);
+  EXPECT_EQ(in.sim->measures().slidingContacts, 1);
+  EXPECT_GT(in.sim->energy().friction, 0.0);
+}
+
+TEST(ContactLaw, RaisingTheFrictionDuringARunStopsTheSlide) {
+  Incline in(0.5, 0.1);  // slides at 0.1 rad, holds at 0.6 (tan 0.5 = 0.55)
+  for (int i = 0; i < 2000; ++i) in.sim->step();
+  EXPECT_EQ(in.sim->measures().slidingContacts, 1);
+  Material m = in.sim->state().materials[0];
+  m.friction = 0.6;
+  in.sim->setMaterial(0, m);
+  in.sim->setDamping(0.3);
+  for (int i = 0; i < 20000; ++i) in.sim->step();
+  EXPECT_EQ(in.sim->measures().slidingContacts, 0);
+  EXPECT_LT(std::abs(in.sim->bodies().velocity[0].x()), 1e-4);
+}
+
+TEST(ContactLaw, ForceDrivenPlateCompressesAGrainUntilTheForcesBalance) {
+  const double s = 0.04, kn = 1.5e11;
+  SimulationOptions o;
+  o.damping = 0.3;
+  Simulation sim({box(Vec3(s, s, s))}, {material("ballast", kn, kn / 1e5, 0.6, 2600), material("steel", 10 * kn, kn / 1e4, 0.4, 7800)},
+                 o);
+  sim.addWall(planeWall(Vec3::Zero(), Vec3::UnitZ(), 1, "floor"));
+  WallSpec plate = planeWall(Vec3(0, 0, s + 1e-4), -Vec3::UnitZ(), 1, "plate");
+  plate.motion = WallMotion::Force;
+  plate.mass = 2.0;
+  plate.force = TimeFunction::constant(1000.0);
+  const int p = sim.addWall(plate);
+  GrainSpec g;
+  g.pose.t = Vec3(0, 0, 0.5 * s);
+  sim.addGrain(g);
+  EXPECT_EQ(sim.wallIndex("plate"), p);
+  for (int i = 0; i < 60000; ++i) sim.step();
+  // The grain carries plate load + plate weight; the floor carries that plus the grain's weight.
+  const double load = 1000.0 + 2.0 * 9.81;
+  EXPECT_NEAR(sim.wall(p).contactForce.z(), load, 1e-3 * load);
+  EXPECT_NEAR(-sim.wall(0).contactForce.z(), load + sim.bodies().mass[0] * 9.81, 1e-3 * load);
+  // Two contacts in series, each of stiffness (10/11 kn) s^2, share the compression.
+  const double k = 10.0 / 11.0 * kn * s * s;
+  EXPECT_NEAR(sim.wall(p).s, 1e-4 + 2 * load / k + sim.bodies().mass[0] * 9.81 / k, 0.02 * load / k);
+  EXPECT_LT(sim.measures().unbalanced, 1e-3);
+}
+
+TEST(ContactLaw, VelocityDrivenWallMovesAtItsSpeed) {
+  Simulation sim({box(Vec3(0.04, 0.04, 0.04))}, {material("m", 1e10, 1e5, 0.5, 2600)}, {});
+  WallSpec w = planeWall(Vec3(0, 0, 1), -Vec3::UnitZ(), 0, "piston");
+  w.motion = WallMotion::Velocity;
+  w.velocity = TimeFunction::table({0.0, 1.0}, {0.0, 2.0});
+  sim.addWall(w);
+  GrainSpec g;
+  g.pose.t = Vec3(0, 0, -5);
+  g.blocked = BlockAll;
+  sim.addGrain(g);
+  sim.setTimeStep(1e-3);
+  for (int i = 0; i < 1000; ++i) sim.step();
+  // s = integral of 2t over [0, 1] = 1, midpoint rule exact for a linear speed.
+  EXPECT_NEAR(sim.wall(0).s, 1.0, 1e-9);
+  EXPECT_NEAR(sim.wall(0).spec.wall.point.z(), 0.0, 1e-9);
+}
+
+TEST(ContactLaw, ShearHistoriesAreRecycled) {
+  // A cube bouncing repeatedly on the floor: each impact takes a slot and gives it back.
+  SimulationOptions o;
+  o.damping = 0.0;
+  Simulation sim({box(Vec3(0.04, 0.04, 0.04))}, {material("m", 1.5e10, 1.5e5, 0.5, 2600)}, o);
+  sim.addWall(planeWall(Vec3::Zero(), Vec3::UnitZ(), 0));
+  GrainSpec g;
+  g.pose.t = Vec3(0, 0, 0.021);
+  g.velocity = Vec3(0.1, 0, 0);
+  sim.addGrain(g);
+  sim.setTimeStep(1e-5);
+  int impacts = 0;
+  bool was = false;
+  for (int i = 0; i < 30000; ++i) {
+    sim.step();
+    const bool now = !sim.wallContacts().empty();
+    impacts += now && !was;
+    was = now;
+  }
+  EXPECT_GE(impacts, 3);
+  EXPECT_EQ(sim.state().histories.size(), 1u);
+}
+
+TEST(TimeFunction, TablesAndPulses) {
+  const TimeFunction t = TimeFunction::table({0.0, 1.0, 3.0}, {0.0, 10.0, 0.0});
+  EXPECT_DOUBLE_EQ(t(-1.0), 0.0);
+  EXPECT_DOUBLE_EQ(t(0.5), 5.0);
+  EXPECT_DOUBLE_EQ(t(2.0), 5.0);
+  EXPECT_DOUBLE_EQ(t(9.0), 0.0);
+  const TimeFunction h = TimeFunction::pulse(TimeFunction::Kind::HalfSine, 250.0, 1.5e6, 1.0, 0.5);
+  EXPECT_DOUBLE_EQ(h(0.5), 250.0);
+  EXPECT_NEAR(h(1.25), 250.0 + 1.5e6, 1e-6);
+  EXPECT_DOUBLE_EQ(h(2.0), 250.0);
+  const TimeFunction c = TimeFunction::pulse(TimeFunction::Kind::Haversine, 0.0, 2.0, 0.0, 1.0);
+  EXPECT_NEAR(c(0.5), 2.0, 1e-15);
+  EXPECT_NEAR(c(0.25), 1.0, 1e-15);
+}
+
+}  // namespace
+}  // namespace ballast::solver
