@@ -37,20 +37,24 @@ std::vector<Pair> makePairs(int n, double depth, unsigned seed) {
   return pairs;
 }
 
+// Volume, centroid, boundary segments and normal; arg 1 also copies the intersection polyhedron out
+// in world coordinates (what `ballast intersect` needs, not the contact pipeline).
 void BM_ClipIntersection(benchmark::State& state) {
   const auto pairs = makePairs(256, 0.5e-3, 1);
   IntersectWorkspace ws;
   Intersection out;
+  IntersectOptions opt;
+  opt.polyhedron = state.range(0) != 0;
   size_t i = 0, faces = 0;
   for (const Pair& p : pairs) faces += p.a.faceCount() + p.b.faceCount();
   for (auto _ : state) {
     const Pair& p = pairs[i++ & 255];
-    intersect(p.a, p.pa, p.b, p.pb, out, ws);
+    intersect(p.a, p.pa, p.b, p.pb, out, ws, opt);
     benchmark::DoNotOptimize(out.normal);
   }
   state.counters["faces_per_grain"] = static_cast<double>(faces) / 512.0;
 }
-BENCHMARK(BM_ClipIntersection);
+BENCHMARK(BM_ClipIntersection)->ArgName("polyhedron")->Arg(0)->Arg(1);
 
 void BM_DualIntersection(benchmark::State& state) {
   const auto pairs = makePairs(256, 0.5e-3, 1);

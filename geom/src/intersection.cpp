@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 namespace ballast::geom {
@@ -37,7 +38,7 @@ static void volumeCentroid(const IntersectWorkspace& ws, int cur, double& volume
 }
 
 void finishIntersection(IntersectWorkspace& ws, int cur, const ConvexPolyhedron& a, const Pose& pa,
-                        const ConvexPolyhedron& b, const Pose& pb, Intersection& out) {
+                        const ConvexPolyhedron& b, const Pose& pb, bool polyhedron, Intersection& out) {
   out.volume = 0.0;
   out.normal = Vec3::Zero();
   out.normalSource = NormalSource::None;
@@ -56,22 +57,23 @@ void finishIntersection(IntersectWorkspace& ws, int cur, const ConvexPolyhedron&
   out.volume = volume;
   out.centroid = pa.apply(centroid);
 
-  // Compact vertex ids and copy the polyhedron out in world coordinates.
-  ws.remap.assign(ws.pos.size(), -1);
-  for (int v : ws.live) {
-    ws.remap[v] = static_cast<int>(out.vertices.size());
-    out.vertices.push_back(pa.apply(ws.pos[v]));
-  }
   const auto& fs = ws.faceStart[cur];
   const auto& fv = ws.faceVerts[cur];
-  out.faceStart.push_back(0);
-  for (int f = 0; f < nf; ++f) {
-    for (int k = fs[f]; k < fs[f + 1]; ++k) out.faceVertices.push_back(ws.remap[fv[k]]);
-    out.faceStart.push_back(static_cast<int>(out.faceVertices.size()));
-    out.faceSource.push_back(ws.faceSource[cur][f]);
-    out.faceOrigin.push_back(ws.faceOrigin[cur][f]);
+  if (polyhedron) {
+    // Compact vertex ids and copy the polyhedron out in world coordinates.
+    ws.remap.resize(ws.pos.size());
+    for (int v : ws.live) {
+      ws.remap[v] = static_cast<int>(out.vertices.size());
+      out.vertices.push_back(pa.apply(ws.pos[v]));
+    }
+    out.faceStart.push_back(0);
+    for (int f = 0; f < nf; ++f) {
+      for (int k = fs[f]; k < fs[f + 1]; ++k) out.faceVertices.push_back(ws.remap[fv[k]]);
+      out.faceStart.push_back(static_cast<int>(out.faceVertices.size()));
+      out.faceSource.push_back(ws.faceSource[cur][f]);
+      out.faceOrigin.push_back(ws.faceOrigin[cur][f]);
+    }
   }
-
   // A-faces: boundary segments where the face across is a B-face, and the area vector of all A-faces
   // (it points from A into B and orients the normal).
   const auto& nbr = ws.edgeNeighbour[cur];
@@ -83,19 +85,13 @@ void finishIntersection(IntersectWorkspace& ws, int cur, const ConvexPolyhedron&
     const Vec3& p0 = ws.pos[fv[s]];
     for (int k = s + 1; k + 1 < e; ++k) area += (ws.pos[fv[k]] - p0).cross(ws.pos[fv[k + 1]] - p0);
     areaAll += area.norm();
-    if (out.faceSource[f] != FaceSource::A) continue;
+    if (ws.faceSource[cur][f] != FaceSource::A) continue;
     areaA += area;
     for (int k = s; k < e; ++k)
       if (nbr[k] == FaceSource::B)
-        out.boundary.push_back({out.vertices[ws.remap[fv[k]]], out.vertices[ws.remap[fv[k + 1 < e ? k + 1 : s]]]});
+        out.boundary.push_back({pa.apply(ws.pos[fv[k]]), pa.apply(ws.pos[fv[k + 1 < e ? k + 1 : s]])});
   }
-  chooseNormal(out, pa.rotate(areaA), areaAll, pa.apply(vertexMean(a)), pb.apply(vertexMean(b)));
-}
-
-Vec3 vertexMean(const ConvexPolyhedron& p) {
-  Vec3 c = Vec3::Zero();
-  for (const Vec3& v : p.vertices) c += v;
-  return c / static_cast<double>(p.vertices.size());
+  chooseNormal(out, pa.rotate(areaA), areaAll, pa.apply(a.center), pb.apply(b.center));
 }
 
 void chooseNormal(Intersection& out, const Vec3& areaA, double areaScale, const Vec3& centerA,
@@ -127,7 +123,10 @@ namespace {
 
 // Clips the workspace polyhedron (buffers `cur`) by plane `pl` (origin: face `origin` of B) into the
 // other buffers. Returns the new current buffer index, or -1 when nothing is left.
-int clipByPlane(IntersectWorkspace& ws, int cur, const Plane& pl, int origin, double eps) {
+// `fromA`: the current polyhedron is still A itself (no cut yet); its faces are read from `a` and only
+// those around the vertices that survive are visited, which makes the first cut cheap.
+int clipByPlane(IntersectWorkspace& ws, const ConvexPolyhedron* fromA, int cur, const Plane& pl, int origin,
+                double eps) {
   bool anyOut = false, anyIn = false;
   for (int v : ws.live) {
     double d = pl.signedDistance(ws.pos[v]);
@@ -146,41 +145,86 @@ int clipByPlane(IntersectWorkspace& ws, int cur, const Plane& pl, int origin, do
   auto& osrc = ws.faceSource[nxt];
   auto& oorg = ws.faceOrigin[nxt];
   ofs.clear();
-  ofv.clear();
-  onb.clear();
   osrc.clear();
   oorg.clear();
   ofs.push_back(0);
-  ws.newKeyIn.clear();
-  ws.newKeyOut.clear();
+  if (++ws.pass == 0) {  // wrapped: forget old stamps
+    std::fill(ws.stamp.begin(), ws.stamp.end(), 0u);
+    std::fill(ws.cutStamp.begin(), ws.cutStamp.end(), 0u);
+    ws.pass = 1;
+  }
+  const unsigned pass = ws.pass;
   ws.newId.clear();
   ws.capFrom.clear();
   ws.capTo.clear();
   ws.capSlot.clear();
   ws.capNeighbour.clear();
 
-  // Each cut point is made once per edge, keyed by (inside, outside) vertex, so both faces share it.
-  auto cutPoint = [&](int in, int out) {
-    for (size_t k = 0; k < ws.newId.size(); ++k)
-      if (ws.newKeyIn[k] == in && ws.newKeyOut[k] == out) return ws.newId[k];
+  // Each cut point is made once per edge, keyed by (inside, outside) vertex, so both faces share it:
+  // a small open-addressing table, emptied by bumping the pass stamp.
+  const size_t mask = ws.cutKey.size() - 1;
+  auto cutPoint = [&](int in, int out) __attribute__((always_inline)) {
+    const long long key = static_cast<long long>(in) << 32 | static_cast<unsigned>(out);
+    size_t h = (static_cast<size_t>(in) * 0x9E3779B1u + static_cast<size_t>(out)) & mask;
+    while (ws.cutStamp[h] == pass) {
+      if (ws.cutKey[h] == key) return ws.cutId[h];
+      h = (h + 1) & mask;
+    }
     const double di = ws.dist[in], dout = ws.dist[out];
     const double t = di / (di - dout);
     const int id = static_cast<int>(ws.pos.size());
     ws.pos.push_back(ws.pos[in] + t * (ws.pos[out] - ws.pos[in]));
     ws.dist.push_back(0.0);
-    ws.newKeyIn.push_back(in);
-    ws.newKeyOut.push_back(out);
+    ws.cutStamp[h] = pass;
+    ws.cutKey[h] = key;
+    ws.cutId[h] = id;
     ws.newId.push_back(id);
     return id;
   };
 
-  const int* fs = ws.faceStart[cur].data();
-  const int* fv = ws.faceVerts[cur].data();
-  const FaceSource* nb = ws.edgeNeighbour[cur].data();
-  const int nf = static_cast<int>(ws.faceStart[cur].size()) - 1;
-  for (int f = 0; f < nf; ++f) {
+  const int* fs;
+  const int* fv;
+  const FaceSource* nb;
+  int nf;
+  if (fromA) {
+    fs = fromA->faceStart.data();
+    fv = fromA->faceVertices.data();
+    nb = nullptr;  // every face of A borders another face of A
+    ws.visit.clear();
+    for (int v : ws.live) {
+      if (ws.dist[v] > 0.0) continue;
+      for (int k = fromA->vertexFaceStart[v]; k < fromA->vertexFaceStart[v + 1]; ++k) {
+        const int f = fromA->vertexFaces[k];
+        if (ws.stamp[f] != pass) {
+          ws.stamp[f] = pass;
+          ws.visit.push_back(f);
+        }
+      }
+    }
+    std::sort(ws.visit.begin(), ws.visit.end());  // face order stays A's, whatever the vertex order
+    nf = static_cast<int>(ws.visit.size());
+  } else {
+    fs = ws.faceStart[cur].data();
+    fv = ws.faceVerts[cur].data();
+    nb = ws.edgeNeighbour[cur].data();
+    nf = static_cast<int>(ws.faceStart[cur].size()) - 1;
+  }
+  // Output goes through raw pointers into buffers that only ever grow: a face gains at most one vertex
+  // and the caps take at most two per face; faceStart, not size(), marks what is used.
+  const size_t bound = static_cast<size_t>(fs[fromA ? fromA->faceCount() : nf]) + 3 * static_cast<size_t>(nf) + 8;
+  if (ofv.size() < bound) {
+    ofv.resize(bound);
+    onb.resize(bound);
+  }
+  int* OV = ofv.data();
+  FaceSource* ON = onb.data();
+  int n = 0;
+  for (int i = 0; i < nf; ++i) {
+    const int f = fromA ? ws.visit[i] : i;
     const int s = fs[f], e = fs[f + 1];
-    const int start = static_cast<int>(ofv.size());
+    const FaceSource src = fromA ? FaceSource::A : ws.faceSource[cur][f];
+    const int org = fromA ? f : ws.faceOrigin[cur][f];
+    const int start = n;
     bool allOn = true;
     // Every emitted vertex starts an edge that runs along the input edge it came from, unless it is
     // followed by another point in the plane (handled below).
@@ -189,38 +233,38 @@ int clipByPlane(IntersectWorkspace& ws, int cur, const Plane& pl, int origin, do
       const int v = fv[k + 1 < e ? k + 1 : s];
       const double du = ws.dist[u], dv = ws.dist[v];
       if (du <= 0.0) {
-        ofv.push_back(u);
-        onb.push_back(nb[k]);
+        const FaceSource across = nb ? nb[k] : FaceSource::A;
+        ON[n] = across;
+        OV[n++] = u;
         allOn &= du == 0.0;
         if (du < 0.0 && dv > 0.0) {
-          ofv.push_back(cutPoint(u, v));
-          onb.push_back(nb[k]);  // provisional: the edge from an exit point runs in the plane
+          ON[n] = across;  // provisional: the edge from an exit point runs in the plane
+          OV[n++] = cutPoint(u, v);
         }
       } else if (dv < 0.0) {
-        ofv.push_back(cutPoint(v, u));
-        onb.push_back(nb[k]);
+        ON[n] = nb ? nb[k] : FaceSource::A;
+        OV[n++] = cutPoint(v, u);
       }
     }
-    const int end = static_cast<int>(ofv.size());
+    const int end = n;
     if (end - start < 3) {
-      ofv.resize(start);
-      onb.resize(start);
+      n = start;
       continue;
     }
     ofs.push_back(end);
-    osrc.push_back(ws.faceSource[cur][f]);
-    oorg.push_back(ws.faceOrigin[cur][f]);
+    osrc.push_back(src);
+    oorg.push_back(org);
     // Edges of this face that lie in the cutting plane border the hole the cap must fill; a face lying
     // wholly in the plane borders no hole.
     if (allOn) continue;
     for (int k = start; k < end; ++k) {
-      const int x = ofv[k];
-      const int y = ofv[k + 1 < end ? k + 1 : start];
+      const int x = OV[k];
+      const int y = OV[k + 1 < end ? k + 1 : start];
       if (ws.dist[x] == 0.0 && ws.dist[y] == 0.0) {
         ws.capFrom.push_back(y);  // the cap runs the shared edge the other way
         ws.capTo.push_back(x);
         ws.capSlot.push_back(k);
-        ws.capNeighbour.push_back(ws.faceSource[cur][f]);
+        ws.capNeighbour.push_back(src);
       }
     }
   }
@@ -237,17 +281,17 @@ int clipByPlane(IntersectWorkspace& ws, int cur, const Plane& pl, int origin, do
   }
   // What remains borders the new cap, a B-face.
   for (size_t i = 0; i < nc; ++i)
-    if (ws.capFrom[i] >= 0) onb[ws.capSlot[i]] = FaceSource::B;
+    if (ws.capFrom[i] >= 0) ON[ws.capSlot[i]] = FaceSource::B;
   // Chain the hole edges into cap polygons.
   for (size_t i = 0; i < nc; ++i) {
     if (ws.capFrom[i] < 0) continue;
-    const int start = static_cast<int>(ofv.size());
+    const int start = n;
     const int first = ws.capFrom[i];
     size_t cursor = i;
     bool closed = false;
     for (size_t guard = 0; guard <= nc; ++guard) {
-      ofv.push_back(ws.capFrom[cursor]);
-      onb.push_back(ws.capNeighbour[cursor]);
+      ON[n] = ws.capNeighbour[cursor];
+      OV[n++] = ws.capFrom[cursor];
       const int to = ws.capTo[cursor];
       ws.capFrom[cursor] = -1;
       if (to == first) {
@@ -259,12 +303,11 @@ int clipByPlane(IntersectWorkspace& ws, int cur, const Plane& pl, int origin, do
       if (j == nc) break;
       cursor = j;
     }
-    if (!closed || static_cast<int>(ofv.size()) - start < 3) {
-      ofv.resize(start);
-      onb.resize(start);
+    if (!closed || n - start < 3) {
+      n = start;
       continue;
     }
-    ofs.push_back(static_cast<int>(ofv.size()));
+    ofs.push_back(n);
     osrc.push_back(FaceSource::B);
     oorg.push_back(origin);
   }
@@ -278,32 +321,33 @@ int clipByPlane(IntersectWorkspace& ws, int cur, const Plane& pl, int origin, do
 }
 
 void intersectClip(const ConvexPolyhedron& a, const Pose& pa, const ConvexPolyhedron& b, const Pose& pb,
-                   Intersection& out, IntersectWorkspace& ws) {
+                   bool polyhedron, Intersection& out, IntersectWorkspace& ws) {
   const Pose rel = relativePose(pa, pb);
   ws.pos.assign(a.vertices.begin(), a.vertices.end());
   ws.dist.assign(a.vertices.size(), 0.0);
   ws.live.resize(a.vertices.size());
   std::iota(ws.live.begin(), ws.live.end(), 0);
-  ws.faceStart[0].assign(a.faceStart.begin(), a.faceStart.end());
-  ws.faceVerts[0].assign(a.faceVertices.begin(), a.faceVertices.end());
-  ws.faceSource[0].assign(a.planes.size(), FaceSource::A);
-  ws.edgeNeighbour[0].assign(a.faceVertices.size(), FaceSource::A);
-  ws.faceOrigin[0].resize(a.planes.size());
-  std::iota(ws.faceOrigin[0].begin(), ws.faceOrigin[0].end(), 0);
+  if (ws.stamp.size() < a.planes.size()) ws.stamp.assign(a.planes.size(), 0u);
+  if (ws.cutKey.empty()) {
+    ws.cutKey.assign(256, 0);  // cut points per pass stay far below this
+    ws.cutId.assign(256, 0);
+    ws.cutStamp.assign(256, 0u);
+  }
 
-  const Vec3 center = detail::vertexMean(a);
-  const double scale = boundingRadius(a, center);
+  const Vec3& center = a.center;
+  const double scale = a.radius;
   const double eps = 1e-13 * scale;
 
   // Planes that leave A's centre farthest outside cut away the most: apply them first so the later
-  // planes meet a small polyhedron.
-  ws.planesB.resize(b.planes.size());
-  ws.key.resize(b.planes.size());
-  ws.order.resize(b.planes.size());
-  for (size_t j = 0; j < b.planes.size(); ++j) {
+  // planes meet a small polyhedron (and mostly miss it).
+  const int nb = static_cast<int>(b.planes.size());
+  ws.planesB.resize(nb);
+  ws.key.resize(nb);
+  ws.order.resize(nb);
+  for (int j = 0; j < nb; ++j) {
     ws.planesB[j] = transformPlane(b.planes[j], rel);
     ws.key[j] = ws.planesB[j].signedDistance(center);
-    ws.order[j] = static_cast<int>(j);
+    ws.order[j] = j;
   }
   std::sort(ws.order.begin(), ws.order.end(), [&](int x, int y) {
     return ws.key[x] > ws.key[y] || (ws.key[x] == ws.key[y] && x < y);
@@ -312,15 +356,17 @@ void intersectClip(const ConvexPolyhedron& a, const Pose& pa, const ConvexPolyhe
   // A bounding sphere of what is left lets most planes be skipped without touching the vertices.
   Vec3 sc = center;
   double sr = scale;
+  bool stillA = true;
   int cur = 0;
   for (int j : ws.order) {
     if (ws.planesB[j].signedDistance(sc) + sr <= eps) continue;
-    const int next = clipByPlane(ws, cur, ws.planesB[j], j, eps);
+    const int next = clipByPlane(ws, stillA ? &a : nullptr, cur, ws.planesB[j], j, eps);
     if (next < 0) {
       cur = -1;
       break;
     }
     if (next != cur) {
+      stillA = false;
       cur = next;
       sc.setZero();
       for (int v : ws.live) sc += ws.pos[v];
@@ -333,8 +379,17 @@ void intersectClip(const ConvexPolyhedron& a, const Pose& pa, const ConvexPolyhe
   if (cur < 0) {
     ws.faceStart[0].assign(1, 0);
     cur = 0;
+  } else if (stillA) {
+    // No plane of B cut A: A lies inside B.
+    ws.faceStart[0].assign(a.faceStart.begin(), a.faceStart.end());
+    ws.faceVerts[0].assign(a.faceVertices.begin(), a.faceVertices.end());
+    ws.faceSource[0].assign(a.planes.size(), FaceSource::A);
+    ws.edgeNeighbour[0].assign(a.faceVertices.size(), FaceSource::A);
+    ws.faceOrigin[0].resize(a.planes.size());
+    std::iota(ws.faceOrigin[0].begin(), ws.faceOrigin[0].end(), 0);
+    cur = 0;
   }
-  detail::finishIntersection(ws, cur, a, pa, b, pb, out);
+  detail::finishIntersection(ws, cur, a, pa, b, pb, polyhedron, out);
 }
 
 }  // namespace
@@ -342,9 +397,9 @@ void intersectClip(const ConvexPolyhedron& a, const Pose& pa, const ConvexPolyhe
 void intersect(const ConvexPolyhedron& a, const Pose& pa, const ConvexPolyhedron& b, const Pose& pb,
                Intersection& out, IntersectWorkspace& ws, const IntersectOptions& options) {
   if (options.method == IntersectMethod::Dual)
-    detail::intersectDual(a, pa, b, pb, out, ws, options.hint);
+    detail::intersectDual(a, pa, b, pb, out, ws, options);
   else
-    intersectClip(a, pa, b, pb, out, ws);
+    intersectClip(a, pa, b, pb, options.polyhedron, out, ws);
 }
 
 Intersection intersect(const ConvexPolyhedron& a, const Pose& pa, const ConvexPolyhedron& b, const Pose& pb,

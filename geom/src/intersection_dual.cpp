@@ -62,18 +62,19 @@ bool interiorPoint(const ConvexPolyhedron& a, const std::vector<Plane>& pla, con
 }  // namespace
 
 void intersectDual(const ConvexPolyhedron& a, const Pose& pa, const ConvexPolyhedron& b, const Pose& pb,
-                   Intersection& out, IntersectWorkspace& ws, const Vec3* hintWorld) {
+                   Intersection& out, IntersectWorkspace& ws, const IntersectOptions& options) {
+  const Vec3* hintWorld = options.hint;
   const Pose rel = relativePose(pa, pb);
   std::vector<Plane> pla = a.planes, plb;
   std::vector<Vec3> vb;
   for (const Plane& p : b.planes) plb.push_back(transformPlane(p, rel));
   for (const Vec3& v : b.vertices) vb.push_back(rel.apply(v));
-  const double scale = boundingRadius(a, vertexMean(a));
+  const double scale = a.radius;
   const double tol = 1e-12 * scale;
 
   ws.faceStart[0].assign(1, 0);
   ws.live.clear();
-  auto empty = [&] { finishIntersection(ws, 0, a, pa, b, pb, out); };
+  auto empty = [&] { finishIntersection(ws, 0, a, pa, b, pb, options.polyhedron, out); };
 
   Vec3 p;
   bool havePoint = false;
@@ -160,7 +161,7 @@ void intersectDual(const ConvexPolyhedron& a, const Pose& pa, const ConvexPolyhe
           ws.edgeNeighbour[0][inter.faceStart[f] + k] = ws.faceSource[0][other];
     }
   }
-  finishIntersection(ws, 0, a, pa, b, pb, out);
+  finishIntersection(ws, 0, a, pa, b, pb, options.polyhedron, out);
 }
 
 }  // namespace ballast::geom::detail

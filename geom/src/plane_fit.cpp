@@ -2,6 +2,8 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <cmath>
+
 namespace ballast::geom {
 
 PlaneFit fitPlane(std::span<const Segment> segments) {
@@ -9,23 +11,31 @@ PlaneFit fitPlane(std::span<const Segment> segments) {
   if (segments.empty()) return fit;
   // Moments about a nearby point keep the scatter matrix free of cancellation.
   const Vec3 ref = segments.front().p;
+  // Integral over a segment (midpoint m, direction d, length L) of x x^T is L (m m^T + d d^T / 12);
+  // the six distinct entries are summed by hand, this runs once per contact per step.
   double w = 0.0;
   Vec3 first = Vec3::Zero();
-  Mat3 second = Mat3::Zero();
+  double sxx = 0, syy = 0, szz = 0, sxy = 0, sxz = 0, syz = 0;
   for (const Segment& s : segments) {
-    const Vec3 p = s.p - ref;
     const Vec3 d = s.q - s.p;
     const double len = d.norm();
     if (!(len > 0.0)) continue;
-    // Integral over the segment of x and of x x^T, with x = p + t d, t in [0,1], weight len dt.
+    const Vec3 m = 0.5 * (s.p + s.q) - ref;
+    const Vec3 e = d / std::sqrt(12.0);
     w += len;
-    first += len * (p + 0.5 * d);
-    const Mat3 pd = p * d.transpose();
-    second += len * (p * p.transpose() + 0.5 * (pd + pd.transpose()) + d * d.transpose() / 3.0);
+    first += len * m;
+    sxx += len * (m.x() * m.x() + e.x() * e.x());
+    syy += len * (m.y() * m.y() + e.y() * e.y());
+    szz += len * (m.z() * m.z() + e.z() * e.z());
+    sxy += len * (m.x() * m.y() + e.x() * e.y());
+    sxz += len * (m.x() * m.z() + e.x() * e.z());
+    syz += len * (m.y() * m.z() + e.y() * e.z());
   }
   if (!(w > 0.0)) return fit;
   const Vec3 mean = first / w;
-  const Mat3 scatter = second - w * mean * mean.transpose();
+  Mat3 scatter;
+  scatter << sxx, sxy, sxz, sxy, syy, syz, sxz, syz, szz;
+  scatter -= w * mean * mean.transpose();
   // The closed-form solver is ~5x faster than the iterative one and accurate to round-off of the
   // largest eigenvalue, ample for the smallest eigenvector of a well-separated spectrum.
   Eigen::SelfAdjointEigenSolver<Mat3> es;

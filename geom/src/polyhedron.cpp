@@ -68,6 +68,17 @@ ConvexPolyhedron fromFaces(std::vector<Vec3> vertices, const std::vector<std::ve
     p.planes.push_back({n, d / static_cast<double>(f.size())});
   }
   buildEdges(p);
+  p.vertexFaceStart.assign(p.vertices.size() + 1, 0);
+  for (int v : p.faceVertices) ++p.vertexFaceStart[v + 1];
+  for (size_t v = 0; v < p.vertices.size(); ++v) p.vertexFaceStart[v + 1] += p.vertexFaceStart[v];
+  p.vertexFaces.resize(p.faceVertices.size());
+  std::vector<int> fill(p.vertexFaceStart.begin(), p.vertexFaceStart.end() - 1);
+  for (int f = 0; f < p.faceCount(); ++f)
+    for (int v : p.face(f)) p.vertexFaces[fill[v]++] = f;
+  p.center.setZero();
+  for (const Vec3& v : p.vertices) p.center += v;
+  p.center /= static_cast<double>(p.vertices.size());
+  p.radius = boundingRadius(p, p.center);
   return p;
 }
 
@@ -193,6 +204,7 @@ ConvexPolyhedron transformed(const ConvexPolyhedron& p, const Pose& pose) {
   ConvexPolyhedron r = p;
   for (Vec3& v : r.vertices) v = pose.apply(v);
   for (Plane& pl : r.planes) pl = transformPlane(pl, pose);
+  r.center = pose.apply(r.center);
   return r;
 }
 

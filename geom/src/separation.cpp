@@ -48,11 +48,6 @@ double axisGap(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Pose&
   return minB - maxA;
 }
 
-Vec3 vertexMean(const ConvexPolyhedron& p) {
-  Vec3 c = Vec3::Zero();
-  for (const Vec3& v : p.vertices) c += v;
-  return c / static_cast<double>(p.vertices.size());
-}
 
 // Axis of the edge pair, oriented away from A; zero for (nearly) parallel edges.
 Vec3 edgeAxis(const Vec3& pa, const Vec3& ea, const Vec3& eb, const Vec3& centerA) {
@@ -91,7 +86,7 @@ bool witnessSeparates(const ConvexPolyhedron& a, const Pose& pa, const ConvexPol
       const Edge& f = b.edges[hint.j];
       const Vec3 ea = a.vertices[e.v1] - a.vertices[e.v0];
       const Vec3 eb = rel.rotate(b.vertices[f.v1] - b.vertices[f.v0]);
-      const Vec3 n = edgeAxis(a.vertices[e.v0], ea, eb, vertexMean(a));
+      const Vec3 n = edgeAxis(a.vertices[e.v0], ea, eb, a.center);
       if (n.isZero()) return false;
       return axisGap(a, b, rel, n) >= 0.0;
     }
@@ -141,7 +136,7 @@ SeparationResult findSeparation(const ConvexPolyhedron& a, const Pose& pa, const
     return r;
   }
   // Edge pairs that build a face of the Minkowski difference.
-  const Vec3 centerA = vertexMean(a);
+  const Vec3 centerA = a.center;
   std::array<Vec3, 2 * kStackVertices> nbSmall;
   std::vector<Vec3> nbBig;
   Vec3* nb = nbSmall.data();

@@ -40,6 +40,7 @@ struct Intersection {
   Vec3 normal = Vec3::Zero();  // unit, from A towards B; zero when volume == 0
   NormalSource normalSource = NormalSource::None;
 
+  // The intersection polyhedron (empty when IntersectOptions::polyhedron is false).
   std::vector<Vec3> vertices;
   std::vector<int> faceStart;     // faceCount()+1 offsets
   std::vector<int> faceVertices;  // counter-clockwise seen from outside
@@ -59,6 +60,9 @@ struct IntersectOptions {
   // Interior-point hint for the dual method (world coordinates), e.g. the last step's centroid; used
   // only when strictly inside both grains.
   const Vec3* hint = nullptr;
+  // Fill Intersection::vertices/faces*. The contact pipeline needs only volume, centroid, normal and
+  // boundary segments and turns this off.
+  bool polyhedron = true;
 };
 
 // Scratch buffers reused between calls so the clipping path allocates nothing once warm.
@@ -71,11 +75,17 @@ struct IntersectWorkspace {
                                              // that starts there
   std::vector<int> live;           // vertex ids referenced by the current polyhedron
   std::vector<int> remap;          // old -> compact vertex id
-  std::vector<int> newKeyIn, newKeyOut, newId;  // cut points of the current pass, keyed by edge
+  std::vector<long long> cutKey;   // hash of the cut points of the current pass, keyed by edge
+  std::vector<int> cutId;
+  std::vector<unsigned> cutStamp;
   std::vector<int> capFrom, capTo, capSlot;     // hole edges of the current pass, slot in faceVerts
   std::vector<FaceSource> capNeighbour;
   std::vector<int> order;          // plane order
   std::vector<double> key;
+  std::vector<int> newId;          // cut points made by the current pass
+  std::vector<int> visit;          // faces of A met by the first cut
+  std::vector<unsigned> stamp;     // per face of A: pass that visited it
+  unsigned pass = 0;
   std::vector<Plane> planesB;      // B's planes in A's frame
 };
 

@@ -21,6 +21,10 @@ struct ConvexPolyhedron {
   std::vector<int> faceVertices;  // each face counter-clockwise seen from outside
   std::vector<Plane> planes;      // one per face, outward unit normal
   std::vector<Edge> edges;
+  std::vector<int> vertexFaceStart;  // vertexCount()+1 offsets into vertexFaces
+  std::vector<int> vertexFaces;      // faces around each vertex, ascending
+  Vec3 center = Vec3::Zero();        // mean of the vertices: a point well inside
+  double radius = 0.0;               // largest distance of a vertex from `center`
 
   int faceCount() const { return static_cast<int>(planes.size()); }
   int vertexCount() const { return static_cast<int>(vertices.size()); }
