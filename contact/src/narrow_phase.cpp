@@ -29,6 +29,7 @@ NarrowOutcome collide(const geom::ConvexPolyhedron& a, const geom::Pose& pa, con
   geom::IntersectOptions io;
   io.method = options.method;
   io.hint = hintInside ? &state.lastCentroid : nullptr;
+  io.polyhedron = false;  // only volume, centroid and normal are needed here
   geom::intersect(a, pa, b, pb, ws.intersection, ws.intersect, io);
   const geom::Intersection& x = ws.intersection;
   if (!(x.volume > 0.0)) return separated(NarrowOutcome::ZeroVolume);
