@@ -11,6 +11,7 @@
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
+#include <cmath>
 #include <stdexcept>
 
 namespace ballast::io {
@@ -54,6 +55,18 @@ int addLine(VtuMesh& mesh, const geom::Vec3& p, const geom::Vec3& q) {
   mesh.cellPoints.push_back({base, base + 1});
   mesh.cellFaces.emplace_back();
   return mesh.cellCount() - 1;
+}
+
+int addCylinderSide(VtuMesh& mesh, const geom::Vec3& axisPoint, double radius, double z0, double z1, int segments) {
+  const int first = mesh.cellCount();
+  for (int k = 0; k < segments; ++k) {
+    const double a0 = 2.0 * M_PI * k / segments, a1 = 2.0 * M_PI * (k + 1) / segments;
+    const geom::Vec3 p0 = axisPoint + radius * geom::Vec3(std::cos(a0), std::sin(a0), 0.0);
+    const geom::Vec3 p1 = axisPoint + radius * geom::Vec3(std::cos(a1), std::sin(a1), 0.0);
+    const geom::Vec3 quad[4] = {{p0.x(), p0.y(), z0}, {p1.x(), p1.y(), z0}, {p1.x(), p1.y(), z1}, {p0.x(), p0.y(), z1}};
+    addPolygon(mesh, quad);
+  }
+  return first;
 }
 
 void appendCellValue(VtuMesh& mesh, const std::string& name, std::span<const double> values) {

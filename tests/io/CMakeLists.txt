@@ -1,6 +1,6 @@
 # YADE text, atomic files and VTU output; VTU files are read back through VTK's own reader.
 find_package(VTK REQUIRED COMPONENTS IOXML CommonDataModel)
-add_executable(io_tests test_yade_text.cpp test_vtu.cpp)
+add_executable(io_tests test_yade_text.cpp test_vtu.cpp test_pvd_binary.cpp)
 target_link_libraries(io_tests PRIVATE ballast::io ${VTK_LIBRARIES} GTest::gtest_main ballast_warnings)
 target_compile_definitions(io_tests PRIVATE BALLAST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 gtest_discover_tests(io_tests DISCOVERY_TIMEOUT 60)

@@ -33,6 +33,10 @@ int addPolyhedron(VtuMesh& mesh, const geom::ConvexPolyhedron& shape, const geom
 int addPolygon(VtuMesh& mesh, std::span<const geom::Vec3> corners);
 int addLine(VtuMesh& mesh, const geom::Vec3& p, const geom::Vec3& q);
 
+// The side of a vertical cylinder (axis through `axisPoint`, from z0 to z1) as `segments` quads.
+// Returns the index of the first cell.
+int addCylinderSide(VtuMesh& mesh, const geom::Vec3& axisPoint, double radius, double z0, double z1, int segments);
+
 // Appends one cell's value(s) to the named array, creating it on first use.
 void appendCellValue(VtuMesh& mesh, const std::string& name, std::span<const double> values);
 inline void appendCellValue(VtuMesh& mesh, const std::string& name, double value) {
