@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   int exitCode = 0;
   ballast::apps::addIntersectCommand(app, exitCode);
   ballast::apps::addShapesCommand(app, exitCode);
+  ballast::apps::addRunCommand(app, exitCode);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,4 +1,4 @@
-foreach(lib IN ITEMS geom shapegen contact)
+foreach(lib IN ITEMS geom shapegen contact solver)
   if(lib IN_LIST BALLAST_LIBRARIES)
     add_subdirectory(${lib})
   endif()

@@ -1,5 +1,6 @@
 # ballast::io — files: YADE text polyhedra, VTU writers (VTK only inside the .cpp files).
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+find_package(tomlplusplus REQUIRED)
 add_library(ballast_io
   src/files.cpp
   src/yade_text.cpp
@@ -7,7 +8,8 @@ add_library(ballast_io
   src/pvd.cpp
   src/binary.cpp
   src/shape_library.cpp
+  src/scene.cpp
 )
 add_library(ballast::io ALIAS ballast_io)
 target_include_directories(ballast_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(ballast_io PUBLIC ballast::geom ballast::shapegen PRIVATE ${VTK_LIBRARIES} ballast_warnings)
+target_link_libraries(ballast_io PUBLIC ballast::geom ballast::shapegen ballast::solver PRIVATE ${VTK_LIBRARIES} tomlplusplus::tomlplusplus ballast_warnings)

@@ -11,3 +11,8 @@ gtest_discover_tests(apps_intersect_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME apps_shapes_cli
          COMMAND ${CMAKE_COMMAND} -DBALLAST=$<TARGET_FILE:ballast> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/shapes_cli
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/test_shapes_cli.cmake)
+
+# `ballast run`: outputs of an example scene; exit code 2 naming file, line and key for bad scenes.
+add_test(NAME apps_run_cli
+         COMMAND ${CMAKE_COMMAND} -DBALLAST=$<TARGET_FILE:ballast> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/run_cli
+                 -DEXAMPLES=${PROJECT_SOURCE_DIR}/examples -P ${CMAKE_CURRENT_SOURCE_DIR}/test_run_cli.cmake)

@@ -10,3 +10,9 @@ gtest_discover_tests(io_tests DISCOVERY_TIMEOUT 60)
 add_executable(io_shape_library_tests test_shape_library.cpp)
 target_link_libraries(io_shape_library_tests PRIVATE ballast::io GTest::gtest_main ballast_warnings)
 gtest_discover_tests(io_shape_library_tests DISCOVERY_TIMEOUT 60)
+
+# Scene files for `ballast run` (solver work).
+add_executable(io_scene_tests test_scene.cpp)
+target_link_libraries(io_scene_tests PRIVATE ballast::io GTest::gtest_main ballast_warnings)
+target_compile_definitions(io_scene_tests PRIVATE BALLAST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+gtest_discover_tests(io_scene_tests DISCOVERY_TIMEOUT 60)
