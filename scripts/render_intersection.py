@@ -1,40 +1,63 @@
 # Renders one pair of a `ballast intersect --vtu` file like the paper's Fig. 2: the two grains
-# (transparent), the intersection's facets and the boundary segments (red) that the normal is fitted to.
-# Usage (Debian packages paraview, python3-paraview, xvfb):
-#   PYTHONPATH=/usr/lib/python3/dist-packages xvfb-run -a pvbatch3.11 scripts/render_intersection.py IN.vtu PAIR OUT.png
+# (transparent), the intersection's facets from A (blue) and from B (orange), and the boundary
+# segments (red) that the normal is fitted to. Uses VTK's own Python module (Debian package
+# python3-vtk9, installed with libvtk9-dev) and an X server (xvfb):
+#   xvfb-run -a /usr/bin/python3 scripts/render_intersection.py IN.vtu PAIR OUT.png
 import sys
-from paraview.simple import *
+
+import vtk
 
 path, pair, out = sys.argv[1], int(sys.argv[2]), sys.argv[3]
-reader = XMLUnstructuredGridReader(FileName=[path])
-one = Threshold(Input=reader, Scalars=['CELLS', 'pair'])
-one.LowerThreshold = pair
-one.UpperThreshold = pair
-view = GetActiveViewOrCreate('RenderView')
-view.ViewSize = [900, 700]
-view.Background = [1, 1, 1]
-if hasattr(view, 'UseColorPaletteForBackground'):
-    view.UseColorPaletteForBackground = 0
+reader = vtk.vtkXMLUnstructuredGridReader()
+reader.SetFileName(path)
+reader.Update()
 
-def kinds(lo, hi):
-    t = Threshold(Input=one, Scalars=['CELLS', 'kind'])
-    t.LowerThreshold = lo
-    t.UpperThreshold = hi
-    return t
 
-grains = Show(kinds(0, 1), view)
-ColorBy(grains, ('CELLS', 'kind'))
-grains.Opacity = 0.25
-facets = Show(kinds(2, 3), view)
-ColorBy(facets, ('CELLS', 'kind'))
-segments = Show(kinds(4, 4), view)
-segments.SetRepresentationType('Wireframe')
-segments.AmbientColor = segments.DiffuseColor = [1, 0, 0]
-segments.LineWidth = 4
-view.ResetCamera()
-camera = view.GetActiveCamera()
+def cells(kind_lo, kind_hi):
+    """The cells of this pair whose 'kind' lies in [kind_lo, kind_hi], as a surface."""
+    by_pair = vtk.vtkThreshold()
+    by_pair.SetInputConnection(reader.GetOutputPort())
+    by_pair.SetInputArrayToProcess(0, 0, 0, vtk.vtkDataObject.FIELD_ASSOCIATION_CELLS, "pair")
+    by_pair.SetLowerThreshold(pair)
+    by_pair.SetUpperThreshold(pair)
+    by_kind = vtk.vtkThreshold()
+    by_kind.SetInputConnection(by_pair.GetOutputPort())
+    by_kind.SetInputArrayToProcess(0, 0, 0, vtk.vtkDataObject.FIELD_ASSOCIATION_CELLS, "kind")
+    by_kind.SetLowerThreshold(kind_lo)
+    by_kind.SetUpperThreshold(kind_hi)
+    surface = vtk.vtkDataSetSurfaceFilter()
+    surface.SetInputConnection(by_kind.GetOutputPort())
+    mapper = vtk.vtkPolyDataMapper()
+    mapper.SetInputConnection(surface.GetOutputPort())
+    mapper.ScalarVisibilityOff()
+    actor = vtk.vtkActor()
+    actor.SetMapper(mapper)
+    return actor
+
+
+renderer = vtk.vtkRenderer()
+renderer.SetBackground(1, 1, 1)
+for lo, hi, color, opacity, width in [(0, 1, (0.6, 0.65, 0.8), 0.25, 1), (2, 2, (0.2, 0.3, 0.8), 1.0, 1),
+                                      (3, 3, (1.0, 0.6, 0.2), 1.0, 1), (4, 4, (1.0, 0.0, 0.0), 1.0, 4)]:
+    actor = cells(lo, hi)
+    actor.GetProperty().SetColor(*color)
+    actor.GetProperty().SetOpacity(opacity)
+    actor.GetProperty().SetLineWidth(width)
+    renderer.AddActor(actor)
+window = vtk.vtkRenderWindow()
+window.SetOffScreenRendering(1)
+window.SetSize(900, 700)
+window.AddRenderer(renderer)
+renderer.ResetCamera()
+camera = renderer.GetActiveCamera()
 camera.Elevation(30)
 camera.Azimuth(30)
-view.ResetCamera()
+renderer.ResetCamera()
 camera.Zoom(1.3)
-SaveScreenshot(out, view, ImageResolution=[900, 700])
+window.Render()
+grab = vtk.vtkWindowToImageFilter()
+grab.SetInput(window)
+writer = vtk.vtkPNGWriter()
+writer.SetFileName(out)
+writer.SetInputConnection(grab.GetOutputPort())
+writer.Write()
