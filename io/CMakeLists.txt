@@ -7,6 +7,7 @@ add_library(ballast_io
   src/vtu.cpp
   src/pvd.cpp
   src/binary.cpp
+  src/snapshot.cpp
   src/shape_library.cpp
   src/scene.cpp
 )

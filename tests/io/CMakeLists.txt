@@ -16,3 +16,8 @@ add_executable(io_scene_tests test_scene.cpp)
 target_link_libraries(io_scene_tests PRIVATE ballast::io GTest::gtest_main ballast_warnings)
 target_compile_definitions(io_scene_tests PRIVATE BALLAST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 gtest_discover_tests(io_scene_tests DISCOVERY_TIMEOUT 60)
+
+# Simulation snapshots (grains, contacts, walls) read back through VTK.
+add_executable(io_snapshot_tests test_snapshot.cpp)
+target_link_libraries(io_snapshot_tests PRIVATE ballast::io ballast::solver ${VTK_LIBRARIES} GTest::gtest_main ballast_warnings)
+gtest_discover_tests(io_snapshot_tests DISCOVERY_TIMEOUT 60)

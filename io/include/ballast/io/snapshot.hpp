@@ -1,0 +1,49 @@
+// VTU/PVD snapshots of a simulation for ParaView, as three datasets:
+//   grains    VTK_POLYHEDRON cells; cell data: id, shape, material, volume, mass, velocity,
+//             angular_velocity, coordination (contacts incl. walls), stress (Σ f ⊗ l / V, 9 components,
+//             Pa: f the contact force on the grain, l from its centroid to the contact point)
+//   contacts  a line per contact (grain centroid to grain centroid; grain centroid to contact point for
+//             walls); cell data: normal_force (vector), normal_force_magnitude, shear_force (vector),
+//             shear_force_magnitude, overlap_volume, sliding (0/1), wall (0/1)
+//   walls     the cylinder as a surface mesh, planes as thin square boxes (a loading plate looks like
+//             one); cell data: wall (index), force (grains on the wall, N)
+// Each dataset gets its own .pvd collection with the simulation time as time value, rewritten after
+// every snapshot, so a run opens in ParaView as a time series at any moment.
+#pragma once
+
+#include "ballast/io/pvd.hpp"
+#include "ballast/io/vtu.hpp"
+#include "ballast/solver/simulation.hpp"
+
+#include <string>
+
+namespace ballast::io {
+
+struct WallDrawing {
+  double planeHalfSize = 0.2;     // half side of the square drawn for a plane wall, m
+  double planeThickness = 0.01;   // drawn behind the plane (outside the domain), m
+  double cylinderBottom = 0.0;    // z range of the drawn cylinder side, m
+  double cylinderTop = 0.3;
+  int cylinderSegments = 96;
+};
+
+VtuMesh grainsMesh(const solver::Simulation& sim);
+VtuMesh contactsMesh(const solver::Simulation& sim);
+VtuMesh wallsMesh(const solver::Simulation& sim, const WallDrawing& drawing);
+
+class SnapshotSeries {
+ public:
+  // Files go to `folder` (which must exist): PREFIX_grains_NNNNNN.vtu ... and PREFIX_grains.pvd, etc.
+  SnapshotSeries(std::string folder, std::string prefix, WallDrawing drawing = {});
+  // Writes the three datasets of the current state; throws OutputError when a file cannot be written.
+  void write(const solver::Simulation& sim);
+  int count() const { return count_; }
+
+ private:
+  std::string folder_, prefix_;
+  WallDrawing drawing_;
+  PvdCollection grains_, contacts_, walls_;
+  int count_ = 0;
+};
+
+}  // namespace ballast::io

@@ -1,0 +1,137 @@
+#include "ballast/io/snapshot.hpp"
+
+#include <cstdio>
+
+namespace ballast::io {
+namespace {
+
+using geom::Vec3;
+
+void appendVec(VtuMesh& m, const char* name, const Vec3& v) {
+  const double x[3] = {v.x(), v.y(), v.z()};
+  appendCellValue(m, name, x);
+}
+
+// Thin box behind a plane wall: the square of side 2h in the plane, extruded by t against the normal.
+void addPlaneBox(VtuMesh& m, const contact::Wall& w, double h, double t) {
+  const Vec3 n = w.normal.normalized();
+  const Vec3 u = n.unitOrthogonal();
+  const Vec3 v = n.cross(u);
+  std::vector<Vec3> corners;
+  for (int k = 0; k < 8; ++k)
+    corners.push_back(w.point + (k & 1 ? h : -h) * u + (k & 2 ? h : -h) * v - (k & 4 ? t : 0.0) * n);
+  addPolyhedron(m, geom::convexHull(corners), geom::Pose{});
+}
+
+}  // namespace
+
+VtuMesh grainsMesh(const solver::Simulation& sim) {
+  const solver::Bodies& b = sim.bodies();
+  const int n = b.size();
+  std::vector<Eigen::Matrix3d> moment(n, Eigen::Matrix3d::Zero());
+  std::vector<int> coordination(n, 0);
+  const auto contacts = sim.contacts();
+  const auto forces = sim.contactForces();
+  for (size_t k = 0; k < contacts.size(); ++k) {
+    const auto& c = contacts[k];
+    const Vec3& f = forces[k].force;  // on B
+    moment[c.b] += f * (c.point - b.pose[c.b].t).transpose();
+    moment[c.a] -= f * (c.point - b.pose[c.a].t).transpose();
+    ++coordination[c.a];
+    ++coordination[c.b];
+  }
+  const auto wcontacts = sim.wallContacts();
+  const auto wforces = sim.wallContactForces();
+  for (size_t k = 0; k < wcontacts.size(); ++k) {
+    const auto& c = wcontacts[k];
+    moment[c.b] += wforces[k].force * (c.point - b.pose[c.b].t).transpose();
+    ++coordination[c.b];
+  }
+  VtuMesh m;
+  for (int id = 0; id < n; ++id) {
+    if (!b.alive[id]) continue;
+    const geom::ConvexPolyhedron& shape = sim.shapes()[b.shape[id]];
+    const double volume = geom::massProperties(shape).volume;
+    addPolyhedron(m, shape, b.pose[id]);
+    appendCellValue(m, "id", id);
+    appendCellValue(m, "shape", b.shape[id]);
+    appendCellValue(m, "material", b.material[id]);
+    appendCellValue(m, "volume", volume);
+    appendCellValue(m, "mass", b.mass[id]);
+    appendVec(m, "velocity", b.velocity[id]);
+    appendVec(m, "angular_velocity", b.angularVelocity[id]);
+    appendCellValue(m, "coordination", coordination[id]);
+    const Eigen::Matrix3d s = moment[id] / volume;
+    const double t[9] = {s(0, 0), s(0, 1), s(0, 2), s(1, 0), s(1, 1), s(1, 2), s(2, 0), s(2, 1), s(2, 2)};
+    appendCellValue(m, "stress", t);
+  }
+  return m;
+}
+
+VtuMesh contactsMesh(const solver::Simulation& sim) {
+  const solver::Bodies& b = sim.bodies();
+  VtuMesh m;
+  auto add = [&](const contact::ContactGeometry& c, const solver::ContactForce& f, const Vec3& from, const Vec3& to,
+                 bool wall) {
+    addLine(m, from, to);
+    const Vec3 fn = f.normal * c.normal;
+    appendVec(m, "normal_force", fn);
+    appendCellValue(m, "normal_force_magnitude", f.normal);
+    appendVec(m, "shear_force", f.force - fn);
+    appendCellValue(m, "shear_force_magnitude", f.shear);
+    appendCellValue(m, "overlap_volume", c.volume);
+    appendCellValue(m, "sliding", f.sliding ? 1.0 : 0.0);
+    appendCellValue(m, "wall", wall ? 1.0 : 0.0);
+  };
+  const auto contacts = sim.contacts();
+  const auto forces = sim.contactForces();
+  for (size_t k = 0; k < contacts.size(); ++k)
+    add(contacts[k], forces[k], b.pose[contacts[k].a].t, b.pose[contacts[k].b].t, false);
+  const auto wcontacts = sim.wallContacts();
+  const auto wforces = sim.wallContactForces();
+  for (size_t k = 0; k < wcontacts.size(); ++k) add(wcontacts[k], wforces[k], b.pose[wcontacts[k].b].t, wcontacts[k].point, true);
+  return m;
+}
+
+VtuMesh wallsMesh(const solver::Simulation& sim, const WallDrawing& d) {
+  VtuMesh m;
+  for (int w = 0; w < sim.wallCount(); ++w) {
+    const solver::WallBody& wb = sim.wall(w);
+    const contact::Wall& wall = sim.pipeline().wall(w);
+    const int first = m.cellCount();
+    if (wall.kind == contact::WallKind::Cylinder)
+      addCylinderSide(m, wall.point, wall.radius, d.cylinderBottom, d.cylinderTop, d.cylinderSegments);
+    else
+      addPlaneBox(m, wall, d.planeHalfSize, d.planeThickness);
+    for (int c = first; c < m.cellCount(); ++c) {
+      appendCellValue(m, "wall", w);
+      appendVec(m, "force", wb.contactForce);
+    }
+  }
+  return m;
+}
+
+SnapshotSeries::SnapshotSeries(std::string folder, std::string prefix, WallDrawing drawing)
+    : folder_(std::move(folder)),
+      prefix_(std::move(prefix)),
+      drawing_(drawing),
+      grains_(folder_ + "/" + prefix_ + "_grains.pvd"),
+      contacts_(folder_ + "/" + prefix_ + "_contacts.pvd"),
+      walls_(folder_ + "/" + prefix_ + "_walls.pvd") {}
+
+void SnapshotSeries::write(const solver::Simulation& sim) {
+  char number[16];
+  std::snprintf(number, sizeof number, "%06d", count_);
+  const std::string g = prefix_ + "_grains_" + number + ".vtu";
+  const std::string c = prefix_ + "_contacts_" + number + ".vtu";
+  const std::string w = prefix_ + "_walls_" + number + ".vtu";
+  writeVtu(folder_ + "/" + g, grainsMesh(sim));
+  writeVtu(folder_ + "/" + c, contactsMesh(sim));
+  writeVtu(folder_ + "/" + w, wallsMesh(sim, drawing_));
+  grains_.add(sim.time(), g);
+  contacts_.add(sim.time(), c);
+  walls_.add(sim.time(), w);
+  ++count_;
+}
+
+}  // namespace ballast::io
