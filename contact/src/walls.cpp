@@ -9,22 +9,37 @@ namespace {
 
 using geom::Mat3;
 
-// Outside part of the triangle (origin, p, q) relative to the disk of radius R about the origin: area and
-// first moments, signed with the orientation of p -> q. The sum over the edges of a polygon gives the
-// polygon's area outside the disk (the disk is star-shaped about its centre).
-struct Moments2 {
-  double area = 0.0, mx = 0.0, my = 0.0;
-};
+using Moments2 = WallWorkspace::Moments;
 
+// Delta - sin(Delta) without cancellation for small angles (the circular segment is R^2 (Delta - sin) / 2).
+double angleMinusSine(double d) {
+  if (std::abs(d) > 0.5) return d - std::sin(d);
+  const double d2 = d * d;
+  return d * d2 * (1.0 / 6 - d2 * (1.0 / 120 - d2 * (1.0 / 5040 - d2 * (1.0 / 362880 - d2 * (1.0 / 39916800)))));
+}
+
+// Outside part of the triangle (origin, p, q) relative to the disk of radius R about the origin, signed
+// with the orientation of p -> q. The sum over the edges of a polygon gives the polygon's part outside
+// the disk (the disk is star-shaped about its centre): each piece ab of the edge outside the circle
+// adds the triangle (origin, a, b) minus the circular sector between the same rays.
+//
+// Triangle and sector are ~R / depth times larger than their difference, so for the area and first
+// moments, which the volume is made of, the difference is written in terms that are each of its size:
+// with la = R + ea, lb = R + eb the radii of a and b, D the angle between them and u the unit vector
+// halfway between them,
+//   area   = [(la lb - R^2) sin D - R^2 (D - sin D)] / 2,
+//   moment = sin D / 3 [R u ((la lb - R^2) cos(D/2) - R^2 sin^2(D/2) / cos(D/2)) + la lb (ea a/la + eb b/lb) / 2].
+// The second moments (only the centroid uses them) keep the plain difference.
 void addEdgeOutside(double px, double py, double qx, double qy, double R, Moments2& m) {
   const double R2 = R * R;
-  if (px * px + py * py <= R2 && qx * qx + qy * qy <= R2) return;  // segment inside the (convex) disk
+  const double pp = px * px + py * py, qq = qx * qx + qy * qy;
+  if (pp <= R2 && qq <= R2) return;  // segment inside the (convex) disk
   const double dx = qx - px, dy = qy - py;
   const double a = dx * dx + dy * dy;
   if (!(a > 0.0)) return;
   double cuts[4] = {0.0, 0.0, 0.0, 1.0};
   int nc = 1;
-  const double b = 2.0 * (px * dx + py * dy), c = px * px + py * py - R2;
+  const double b = 2.0 * (px * dx + py * dy), c = pp - R2;
   const double disc = b * b - 4.0 * a * c;
   if (disc > 0.0) {
     const double h = -0.5 * (b + std::copysign(std::sqrt(disc), b));
@@ -34,27 +49,38 @@ void addEdgeOutside(double px, double py, double qx, double qy, double R, Moment
     if (s2 > 0.0 && s2 < 1.0) cuts[nc++] = s2;
   }
   cuts[nc++] = 1.0;
-  const double R3 = R2 * R / 3.0;
+  const double R4 = R2 * R2 / 8.0;
   for (int k = 0; k + 1 < nc; ++k) {
     const double sa = cuts[k], sb = cuts[k + 1];
     const double sm = 0.5 * (sa + sb);
     const double mx = px + sm * dx, my = py + sm * dy;
     if (mx * mx + my * my <= R2) continue;  // this piece is inside: triangle and disk part cancel
     const double ax = px + sa * dx, ay = py + sa * dy, bx = px + sb * dx, by = py + sb * dy;
+    // An end at a cut lies on the circle: its radius is R and its excess zero.
+    double la = R, lb = R, ea = 0.0, eb = 0.0;
+    if (k == 0) la = std::sqrt(pp), ea = (pp - R2) / (la + R);
+    if (k + 2 == nc) lb = std::sqrt(qq), eb = (qq - R2) / (lb + R);
+    const double ca = ax / la, sna = ay / la, cb = bx / lb, snb = by / lb;
+    const double sinD = ca * snb - sna * cb, cosD = ca * cb + sna * snb;
+    const double angle = std::atan2(sinD, cosD);
+    const double lab = la * lb, excess = ea * lb + R * eb;  // la lb - R^2
+    const double c2 = std::sqrt(0.5 * (1.0 + cosD)), s2 = sinD / (2.0 * c2);
+    const double ux = (ca + cb) / (2.0 * c2), uy = (sna + snb) / (2.0 * c2);
+    const double radial = R * (excess * c2 - R2 * s2 * s2 / c2);
+    m.a += 0.5 * (excess * sinD - R2 * angleMinusSine(angle));
+    m.mx += sinD / 3.0 * (radial * ux + 0.5 * lab * (ea * ca + eb * cb));
+    m.my += sinD / 3.0 * (radial * uy + 0.5 * lab * (ea * sna + eb * snb));
     const double tri = 0.5 * (ax * by - ay * bx);
-    const double la = std::hypot(ax, ay), lb = std::hypot(bx, by);
-    const double uax = ax / la, uay = ay / la, ubx = bx / lb, uby = by / lb;
-    const double angle = std::atan2(uax * uby - uay * ubx, uax * ubx + uay * uby);
-    m.area += tri - 0.5 * R2 * angle;
-    m.mx += tri * (ax + bx) / 3.0 - R3 * (uby - uay);
-    m.my += tri * (ay + by) / 3.0 - R3 * (uax - ubx);
+    const double t6 = tri / 6.0, t12 = tri / 12.0, cs = cb * snb - ca * sna;
+    m.xx += t6 * (ax * ax + ax * bx + bx * bx) - R4 * (angle + cs);
+    m.xy += t12 * (2.0 * ax * ay + ax * by + bx * ay + 2.0 * bx * by) - R4 * (snb * snb - sna * sna);
+    m.yy += t6 * (ay * ay + ay * by + by * by) - R4 * (angle - cs);
   }
 }
 
-constexpr double kGaussX[5] = {0.0, -0.5384693101056831, 0.5384693101056831, -0.9061798459386640,
-                               0.9061798459386640};
-constexpr double kGaussW[5] = {0.5688888888888889, 0.4786286704993665, 0.4786286704993665,
-                               0.2369268850561891, 0.2369268850561891};
+// Faces this steep contribute at most |n_z| * area * height (below 1e-12 m^3 for paper grains) while
+// their projection, a sliver, would amplify round-off by 1 / |n_z|: they are left out.
+constexpr double kSteepFace = 1e-7;
 
 }  // namespace
 
@@ -118,99 +144,61 @@ WallOverlap cylinderOverlap(const geom::ConvexPolyhedron& shape, const geom::Pos
   const Vec3 origin(wall.point.x(), wall.point.y(), pose.t.z());
   const Mat3 rot = pose.q.toRotationMatrix();
   ws.world.resize(nv);
-  ws.h.resize(nv);
+  ws.outside.resize(nv);
   bool any = false;
   for (int i = 0; i < nv; ++i) {
     const Vec3 w = rot * shape.vertices[i] + (pose.t - origin);
     ws.world[i] = w;
-    ws.h[i] = w.x() * w.x() + w.y() * w.y() - R2;
-    any = any || ws.h[i] > 0.0;
+    const bool out = w.x() * w.x() + w.y() * w.y() > R2;
+    ws.outside[i] = out;
+    any = any || out;
   }
-  if (!any) return {};
+  if (!any) return {};  // a convex grain with every vertex inside the (convex) cylinder is inside
   const Vec3* w = ws.world.data();
 
-  // Only faces with a vertex outside can reach outside (faces are convex, the cylinder too). Their
-  // vertex heights and the heights where their edges cross the cylinder split z into intervals on which
-  // the section area outside the circle is a smooth function.
-  ws.faces.clear();
-  ws.breaks.clear();
-  for (int f = 0; f < shape.faceCount(); ++f) {
-    const auto face = shape.face(f);
-    bool out = false;
-    for (int v : face) out = out || ws.h[v] > 0.0;
-    if (!out) continue;
-    ws.faces.push_back(f);
-    const int m = static_cast<int>(face.size());
-    for (int k = 0; k < m; ++k) {
-      const Vec3& p = w[face[k]];
-      const Vec3& q = w[face[(k + 1) % m]];
-      ws.breaks.push_back(p.z());
-      const double dx = q.x() - p.x(), dy = q.y() - p.y();
-      const double a = dx * dx + dy * dy;
-      if (!(a > 0.0)) continue;
-      const double b = 2.0 * (p.x() * dx + p.y() * dy), c = p.x() * p.x() + p.y() * p.y() - R2;
-      const double disc = b * b - 4.0 * a * c;
-      if (!(disc > 0.0)) continue;
-      const double hq = -0.5 * (b + std::copysign(std::sqrt(disc), b));
-      for (double s : {hq / a, c / hq})
-        if (s > 0.0 && s < 1.0) ws.breaks.push_back(p.z() + s * (q.z() - p.z()));
+  // Divergence theorem with F = (0, 0, z), which is tangent to the cylinder: the volume outside is the
+  // sum over the faces of n_z * (integral of z over the face's part outside the cylinder), i.e. the
+  // integral over the face's projection on the xy plane, outside the disk, of the face's height z(x, y)
+  // (signed: + for faces looking up, - for faces looking down, which is the orientation of the projected
+  // polygon). z(x, y) is linear, so the first moments of the volume (F = (0, 0, xz), (0, 0, yz),
+  // (0, 0, z^2/2)) need the projected regions' area, first and second moments: exact (triangles minus
+  // circular sectors, addEdgeOutside). Exact in every position: nothing depends on the angle round the
+  // axis, so no facets. A face with all its vertices inside projects inside the disk and adds nothing;
+  // each edge with an end outside is evaluated once, for its two faces with opposite signs.
+  const int nf = shape.faceCount();
+  ws.face.resize(nf);
+  ws.touched.clear();
+  for (const geom::Edge& e : shape.edges) {
+    if (!ws.outside[e.v0] && !ws.outside[e.v1]) continue;
+    Moments2 m;
+    addEdgeOutside(w[e.v0].x(), w[e.v0].y(), w[e.v1].x(), w[e.v1].y(), R, m);
+    for (int side = 0; side < 2; ++side) {
+      const int f = side == 0 ? e.f0 : e.f1;  // f0 runs v0 -> v1, f1 the other way
+      const double sign = side == 0 ? 1.0 : -1.0;
+      if (std::find(ws.touched.begin(), ws.touched.end(), f) == ws.touched.end()) {
+        ws.touched.push_back(f);
+        ws.face[f] = {};
+      }
+      Moments2& s = ws.face[static_cast<size_t>(f)];
+      s.a += sign * m.a, s.mx += sign * m.mx, s.my += sign * m.my;
+      s.xx += sign * m.xx, s.xy += sign * m.xy, s.yy += sign * m.yy;
     }
   }
-  std::sort(ws.breaks.begin(), ws.breaks.end());
-  const double span = ws.breaks.back() - ws.breaks.front();
-  if (!(span > 0.0)) return {};
-
-  // Section at height z: each candidate face contributes the segment from where its boundary (counter-
-  // clockwise seen from outside) goes down through z to where it comes back up, which runs counter-
-  // clockwise round the section seen from +z. Between breaks no vertex height is crossed, so the two
-  // edges each face is cut on, and whether each cut point is outside, are fixed on an interval: they are
-  // found once at its midpoint, and faces whose segment stays inside the circle are dropped.
-  auto cut = [&](const Vec3& u, const Vec3& v, double z, double& x, double& y) {
-    const double t = (z - u.z()) / (v.z() - u.z());
-    x = u.x() + t * (v.x() - u.x()), y = u.y() + t * (v.y() - u.y());
-  };
   double vol = 0.0, mx = 0.0, my = 0.0, mz = 0.0;
-  const double minLength = 1e-12 * span;
-  std::vector<int>& active = ws.active;  // per face: down edge (u, v), up edge (u, v)
-  for (size_t k = 0; k + 1 < ws.breaks.size(); ++k) {
-    const double z0 = ws.breaks[k], z1 = ws.breaks[k + 1];
-    if (!(z1 - z0 > minLength)) continue;
-    const double half = 0.5 * (z1 - z0), mid = 0.5 * (z0 + z1);
-    active.clear();
-    for (int f : ws.faces) {
-      const auto face = shape.face(f);
-      const int nf = static_cast<int>(face.size());
-      int e[4] = {-1, -1, -1, -1};
-      for (int j = 0; j < nf; ++j) {
-        const int u = face[j], v = face[(j + 1) % nf];
-        const bool uBelow = w[u].z() < mid, vBelow = w[v].z() < mid;
-        if (uBelow == vBelow) continue;
-        if (uBelow) e[2] = u, e[3] = v;
-        else e[0] = u, e[1] = v;
-      }
-      if (e[0] < 0 || e[2] < 0) continue;
-      double px, py, qx, qy;
-      cut(w[e[0]], w[e[1]], mid, px, py);
-      cut(w[e[2]], w[e[3]], mid, qx, qy);
-      if (px * px + py * py <= R2 && qx * qx + qy * qy <= R2) continue;
-      active.insert(active.end(), e, e + 4);
-    }
-    if (active.empty()) continue;
-    for (int g = 0; g < 5; ++g) {
-      const double z = mid + half * kGaussX[g];
-      Moments2 m;
-      for (size_t a = 0; a < active.size(); a += 4) {
-        double px, py, qx, qy;
-        cut(w[active[a]], w[active[a + 1]], z, px, py);
-        cut(w[active[a + 2]], w[active[a + 3]], z, qx, qy);
-        addEdgeOutside(px, py, qx, qy, R, m);
-      }
-      const double wg = half * kGaussW[g];
-      vol += wg * m.area;
-      mx += wg * m.mx;
-      my += wg * m.my;
-      mz += wg * m.area * z;
-    }
+  for (int f : ws.touched) {
+    const Vec3 n = rot * shape.planes[f].n;
+    if (!(std::abs(n.z()) > kSteepFace)) continue;
+    // The face's height over (x, y): z = c0 + gx x + gy y, through its first vertex.
+    const Vec3& p = w[shape.face(f)[0]];
+    const double gx = -n.x() / n.z(), gy = -n.y() / n.z();
+    const double c0 = p.z() - gx * p.x() - gy * p.y();
+    const Moments2& s = ws.face[f];
+    const double lin = gx * s.mx + gy * s.my;                                          // int (gx x + gy y)
+    const double quad = gx * gx * s.xx + 2.0 * gx * gy * s.xy + gy * gy * s.yy;          // int (gx x + gy y)^2
+    vol += c0 * s.a + lin;
+    mx += c0 * s.mx + gx * s.xx + gy * s.xy;
+    my += c0 * s.my + gx * s.xy + gy * s.yy;
+    mz += 0.5 * (c0 * c0 * s.a + 2.0 * c0 * lin + quad);
   }
   if (!(vol > 0.0)) return {};
   WallOverlap o;

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 
 namespace ballast::contact {
@@ -217,6 +218,117 @@ TEST(CylinderWall, SmoothAsTheGrainSlidesRoundAndIntoTheWall) {
     }
     prevV = v;
   }
+}
+
+// The exact volume outside the cylinder lies between the volumes outside an inscribed and a
+// circumscribed polygonal prism (the grain's volume minus its intersection with each, by geom's
+// independent kernel). Over the grain's angular range the polygons have 200 sides, so the bounds are
+// ~6e-8 m of sagitta apart: this checks the method is exact, not merely within 0.5 %, from 10 um
+// to 2 mm of penetration.
+TEST(CylinderWall, ExactBetweenInscribedAndCircumscribedPrisms) {
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> angle(-std::numbers::pi, std::numbers::pi);
+  const double R = 0.15;
+  const int sides = 200;  // geom::convexHull gets very slow beyond a few hundred points
+  WallWorkspace ws;
+  double worst = 0.0, widest = 0.0;
+  for (int k = 0; k < 4; ++k) {
+    const auto g = paperGrain(rng);
+    const double vg = geom::massProperties(g).volume;
+    const geom::Quat q = test::randomRotation(rng);
+    for (double depth : {1e-5, 1e-4, 5e-4, 2e-3}) {
+      const double phi = angle(rng);
+      const geom::Pose pose = pressedAgainst(g, q, phi, 0.01, R, depth);
+      const WallOverlap o = cylinderOverlap(g, pose, Wall::cylinder(Vec3::Zero(), R), ws);
+      // A wedge from the axis covering the grain's angular range, closed by the polygon.
+      double w = 0.0;
+      for (const Vec3& v : g.vertices) {
+        const Vec3 x = pose.apply(v);
+        w = std::max(w, std::abs(std::remainder(std::atan2(x.y(), x.x()) - phi, 2 * std::numbers::pi)));
+      }
+      w += 1e-3;
+      const double step = 2 * w / sides;
+      auto prism = [&](bool outer) {
+        std::vector<Vec3> pts;
+        auto add = [&](double r, double t) {
+          for (double z : {-0.1, 0.1}) pts.emplace_back(r * std::cos(t), r * std::sin(t), z);
+        };
+        add(0.0, 0.0);
+        add(R, phi - w), add(R, phi + w);
+        for (int i = 0; i < sides; ++i) {
+          if (outer) add(R / std::cos(step / 2), phi - w + (i + 0.5) * step);  // tangents' corners
+          else if (i > 0) add(R, phi - w + i * step);
+        }
+        return geom::convexHull(pts);
+      };
+      const double inner = geom::intersect(prism(false), {}, g, pose).volume;
+      const double outer = geom::intersect(prism(true), {}, g, pose).volume;
+      const double hi = vg - inner, lo = vg - outer;
+      ASSERT_GT(o.volume, 0.0) << k << " " << depth;
+      const double slack = 1e-12 * vg;  // round-off of the subtraction
+      EXPECT_GE(o.volume, lo - slack) << "grain " << k << " depth " << depth;
+      EXPECT_LE(o.volume, hi + slack) << "grain " << k << " depth " << depth;
+      worst = std::max(worst, std::abs(o.volume - 0.5 * (lo + hi)) / o.volume);
+      widest = std::max(widest, (hi - lo) / o.volume);
+    }
+  }
+  std::printf("cylinder overlap vs 200-gon prism bounds: bounds %.1e apart (relative), |V - midpoint| <= %.1e V\n",
+              widest, worst);
+}
+
+TEST(CylinderWall, ExactlyZeroInsideAndNoAllocationOnceWarm) {
+  std::mt19937_64 rng(33);
+  const double R = 0.15;
+  const Wall wall = Wall::cylinder(Vec3(0.01, -0.02, 0.0), R);
+  WallWorkspace ws;
+  std::vector<geom::ConvexPolyhedron> grains;
+  std::vector<geom::Pose> poses;
+  for (int k = 0; k < 20; ++k) {
+    grains.push_back(paperGrain(rng));
+    const geom::Pose p = pressedAgainst(grains.back(), test::randomRotation(rng), 0.3 * k, 0.0, R, 1e-3);
+    poses.push_back({p.q, p.t + wall.point});
+  }
+  for (size_t k = 0; k < grains.size(); ++k) ASSERT_GT(cylinderOverlap(grains[k], poses[k], wall, ws).volume, 0.0);
+  // Warm: the scratch buffers keep their storage (nothing else in the routine allocates).
+  const void* bufs[5] = {ws.world.data(), ws.h.data(), ws.outside.data(), ws.face.data(), ws.touched.data()};
+  for (int pass = 0; pass < 3; ++pass)
+    for (size_t k = 0; k < grains.size(); ++k) {
+      const geom::Pose in = pressedAgainst(grains[k], poses[k].q, 0.3 * static_cast<double>(k), 0.0, R, -1e-9);
+      const WallOverlap o = cylinderOverlap(grains[k], {in.q, in.t + wall.point}, wall, ws);
+      EXPECT_EQ(o.volume, 0.0);  // 1 nm inside: exactly nothing
+      EXPECT_EQ(o.centroid, Vec3::Zero());
+      EXPECT_GT(cylinderOverlap(grains[k], poses[k], wall, ws).volume, 0.0);
+    }
+  const void* after[5] = {ws.world.data(), ws.h.data(), ws.outside.data(), ws.face.data(), ws.touched.data()};
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(bufs[i], after[i]) << i;
+}
+
+// Rotation invariance over many grains and depths from 10 um to 2 mm. Turning the grain rounds its
+// vertex coordinates differently, which moves the surface by ~eps R and so changes V by ~eps R / depth
+// relative (three times that for a vertex poking out, V ~ depth^3): the bound is in those units. A
+// nearly vertical face amplifies round-off by ~1 / |n_z| (its projection is a sliver, its height over it
+// steep): one face here has |n_z| = 3e-4 and makes the worst case ~500 units, 1.4e-11 relative at 1 mm.
+TEST(CylinderWall, InvariantUnderRotationAboutTheAxisForManyGrains) {
+  std::mt19937_64 rng(44);
+  std::uniform_real_distribution<double> angle(-std::numbers::pi, std::numbers::pi);
+  const double R = 0.15, eps = std::numeric_limits<double>::epsilon();
+  const Wall wall = Wall::cylinder(Vec3::Zero(), R);
+  WallWorkspace ws;
+  double worst = 0.0;  // in units of eps R / depth
+  for (int k = 0; k < 30; ++k) {
+    const auto g = paperGrain(rng);
+    const double depth = std::pow(10.0, -5.0 + 2.3 * (k % 10) / 9.0);  // 10 um .. 2 mm
+    const geom::Pose pose = pressedAgainst(g, test::randomRotation(rng), angle(rng), 0.0, R, depth);
+    const double v0 = cylinderOverlap(g, pose, wall, ws).volume;
+    ASSERT_GT(v0, 0.0);
+    for (int j = 0; j < 20; ++j) {
+      const geom::Quat turn(Eigen::AngleAxisd(angle(rng), Vec3::UnitZ()));
+      const double v = cylinderOverlap(g, {turn * pose.q, turn * pose.t}, wall, ws).volume;
+      worst = std::max(worst, std::abs(v / v0 - 1.0) / (eps * R / depth));
+    }
+  }
+  EXPECT_LT(worst, 2000.0);
+  std::printf("cylinder overlap under rotation about the axis: max relative change %.1f eps R / depth\n", worst);
 }
 
 }  // namespace

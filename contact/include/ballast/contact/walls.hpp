@@ -38,11 +38,15 @@ struct WallOverlap {
 
 // Reused scratch space so that the overlap routines allocate nothing once warm.
 struct WallWorkspace {
-  std::vector<Vec3> world;
-  std::vector<double> h;
-  std::vector<int> faces;
-  std::vector<double> breaks;
-  std::vector<int> active;
+  // Area, first and second moments (about the cylinder's axis) of a projected face's part outside.
+  struct Moments {
+    double a = 0.0, mx = 0.0, my = 0.0, xx = 0.0, xy = 0.0, yy = 0.0;
+  };
+  std::vector<Vec3> world;      // cylinder: vertices relative to the axis (x, y) and the grain (z)
+  std::vector<double> h;        // plane: vertex heights above the plane
+  std::vector<char> outside;    // cylinder: vertex outside the cylinder
+  std::vector<Moments> face;    // cylinder: per face, valid for the faces in `touched`
+  std::vector<int> touched;     // cylinder: faces with an edge that has an end outside
 };
 
 // Exact: every face of the grain is clipped to the far side of the plane and the pieces are summed as
@@ -50,11 +54,12 @@ struct WallWorkspace {
 WallOverlap planeOverlap(const geom::ConvexPolyhedron& shape, const geom::Pose& pose, const Wall& wall,
                          WallWorkspace& ws);
 
-// Slice by slice along the axis: the area of each horizontal section outside the circle and its first
-// moments are exact (edge triangles minus circular sectors); the integral over z is 5-point
-// Gauss-Legendre on each interval between vertex heights and heights where an edge crosses the
-// cylinder, where the section area is smooth. No polygonal facets: the result is invariant under
-// rotation about the axis. Volume error below 3e-5 relative for paper-sized grains (docs/contact.md).
+// Exact, by the divergence theorem with a field tangent to the cylinder: a sum over the faces that reach
+// outside of the integral of the face's height over its xy projection outside the disk (triangles minus
+// circular sectors). No polygonal facets: the result is invariant under rotation about the axis and
+// smooth as the grain moves. Faces within 1e-7 of vertical are left out (they contribute
+// O(|n_z|), below 1e-12 m^3 for paper grains). Zero, after one pass over the vertices, when every vertex
+// is inside. See docs/contact.md.
 WallOverlap cylinderOverlap(const geom::ConvexPolyhedron& shape, const geom::Pose& pose, const Wall& wall,
                             WallWorkspace& ws);
 
