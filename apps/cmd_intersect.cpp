@@ -23,6 +23,9 @@ Posed centred(const geom::ConvexPolyhedron& world) {
   return {geom::transformed(world, geom::Pose{geom::Quat::Identity(), -c}), geom::Pose{geom::Quat::Identity(), c}};
 }
 
+// -0 prints as 0: the sign of a zero component carries no meaning.
+double unsignedZero(double v) { return v == 0.0 ? 0.0 : v; }
+
 void printPair(int k, const geom::Intersection& in) {
   if (!in.overlapping()) {
     std::printf("{\"pair\":%d,\"volume\":0,\"boundary_segments\":0}\n", k);
@@ -31,8 +34,8 @@ void printPair(int k, const geom::Intersection& in) {
   std::printf(
       "{\"pair\":%d,\"volume\":%.17g,\"centroid\":[%.17g,%.17g,%.17g],\"normal\":[%.17g,%.17g,%.17g],"
       "\"boundary_segments\":%zu}\n",
-      k, in.volume, in.centroid.x(), in.centroid.y(), in.centroid.z(), in.normal.x(), in.normal.y(), in.normal.z(),
-      in.boundary.size());
+      k, in.volume, unsignedZero(in.centroid.x()), unsignedZero(in.centroid.y()), unsignedZero(in.centroid.z()),
+      unsignedZero(in.normal.x()), unsignedZero(in.normal.y()), unsignedZero(in.normal.z()), in.boundary.size());
 }
 
 // Cell kinds in the VTU, for colouring in ParaView.

@@ -9,5 +9,6 @@ namespace ballast::apps {
 void addIntersectCommand(CLI::App& app, int& exitCode);
 void addShapesCommand(CLI::App& app, int& exitCode);
 void addRunCommand(CLI::App& app, int& exitCode);
+void addOedometerCommand(CLI::App& app, int& exitCode);
 
 }  // namespace ballast::apps

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   ballast::apps::addIntersectCommand(app, exitCode);
   ballast::apps::addShapesCommand(app, exitCode);
   ballast::apps::addRunCommand(app, exitCode);
+  ballast::apps::addOedometerCommand(app, exitCode);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -6,6 +6,13 @@ target_compile_definitions(apps_intersect_tests PRIVATE BALLAST_EXE="$<TARGET_FI
 add_dependencies(apps_intersect_tests ballast)
 gtest_discover_tests(apps_intersect_tests DISCOVERY_TIMEOUT 60)
 
+# `ballast oedometer`: configuration errors and a miniature run.
+add_executable(apps_oedometer_tests test_oedometer_cli.cpp)
+target_link_libraries(apps_oedometer_tests PRIVATE GTest::gtest_main ballast_warnings)
+target_compile_definitions(apps_oedometer_tests PRIVATE BALLAST_EXE="$<TARGET_FILE:ballast>")
+add_dependencies(apps_oedometer_tests ballast)
+gtest_discover_tests(apps_oedometer_tests DISCOVERY_TIMEOUT 60)
+
 
 # `ballast shapes`: exit code 2 and a message naming the option for bad parameters, reproducible output.
 add_test(NAME apps_shapes_cli
