@@ -171,23 +171,30 @@ void ContactPipeline::update(std::span<const geom::Pose> poses) {
 
   const auto t2 = Clock::now();
   const int nids = static_cast<int>(ids_.size());
-  if (wallResults_.size() < ids_.size()) wallResults_.resize(ids_.size());
-  for (int w = 0; w < nw; ++w) {
-    const Wall& wall = walls_[w];
-    auto overlap = [&](int begin, int end, int worker) {
-      for (int k = begin; k < end; ++k) {
-        const int id = ids_[k];
-        const Body& body = bodies_[id];
+  // All grain-wall overlaps in one parallel region (one dispatch per step, not one per wall), then
+  // the contacts in (wall, body) order.
+  const size_t nres = static_cast<size_t>(nids) * static_cast<size_t>(nw);
+  if (wallResults_.size() < nres) wallResults_.resize(nres);
+  auto overlap = [&](int begin, int end, int worker) {
+    for (int k = begin; k < end; ++k) {
+      const int id = ids_[k];
+      const Body& body = bodies_[id];
+      for (int w = 0; w < nw; ++w) {
+        const Wall& wall = walls_[w];
         WallOverlap ov;
         if (mayTouch(wall, poses[id], body.radius)) ov = wallOverlap(shapes_[body.shape], poses[id], wall, wallWs_[worker]);
-        wallResults_[k] = ov;
+        wallResults_[static_cast<size_t>(w) * nids + k] = ov;
       }
-    };
+    }
+  };
+  if (nw > 0) {
     if (pool_) pool_->forChunks(nids, 8, overlap);
     else overlap(0, nids, 0);
+  }
+  for (int w = 0; w < nw; ++w) {
     for (int k = 0; k < nids; ++k) {
       const int id = ids_[k];
-      const WallOverlap& ov = wallResults_[k];
+      const WallOverlap& ov = wallResults_[static_cast<size_t>(w) * nids + k];
       const size_t si = static_cast<size_t>(id) * nw + w;
       WallState& s = wallStates_[si];
       if (ov.volume > 0.0) {
