@@ -8,22 +8,7 @@
 #include <new>
 #include <random>
 
-// Counting global allocator: the step path must not allocate once warm. (GCC flags free() in a
-// replaced operator delete as mismatched once it inlines the replaced operator new: a false positive.)
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-namespace {
-std::atomic<long> gAllocations{0};
-}
-void* operator new(std::size_t n) {
-  ++gAllocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { operator delete(p); }
-void operator delete[](void* p, std::size_t) noexcept { operator delete(p); }
+#include "../common/counting_allocator.hpp"
 
 namespace ballast::contact {
 namespace {
@@ -60,9 +45,9 @@ TEST(Pipeline, NoHeapAllocationOnceWarm) {
   long allocations = 0;
   for (int step = 0; step < 30; ++step) {
     for (auto& p : c.poses) p = test::jitter(p, rng, 2e-7, 2e-6);  // DEM-sized steps
-    const long before = gAllocations.load();
+    const long before = ballast::test::allocations.load();
     pipe.update(c.poses);
-    allocations += gAllocations.load() - before;
+    allocations += ballast::test::allocations.load() - before;
   }
   EXPECT_EQ(allocations, 0);
 }

@@ -12,17 +12,7 @@
 
 using namespace ballast::geom;
 
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"  // malloc/free pairing is intended here
-// Counting allocator for the no-allocation test: counts only while `gCounting` is set.
-static std::atomic<long> gAllocations{0};
-static thread_local bool gCounting = false;
-void* operator new(std::size_t n) {
-  if (gCounting) ++gAllocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "../common/counting_allocator.hpp"
 
 namespace {
 
@@ -263,16 +253,15 @@ TEST(Intersection, ClipAllocatesNothingOnceWarm) {
   std::vector<Pose> poses;
   for (int k = 0; k < 50; ++k) poses.push_back({test::randomRotation(rng), Vec3(0.02, 0.0, 0.0)});
   for (const Pose& pb : poses) intersect(a, pa, b, pb, out, ws);  // warm up
-  gAllocations = 0;
-  gCounting = true;
+  const long before = ballast::test::allocations.load();
   double total = 0.0;
   for (const Pose& pb : poses) {
     intersect(a, pa, b, pb, out, ws);
     total += out.volume;
   }
-  gCounting = false;
+  const long allocated = ballast::test::allocations.load() - before;
   EXPECT_GT(total, 0.0);
-  EXPECT_EQ(gAllocations.load(), 0);
+  EXPECT_EQ(allocated, 0);
 }
 
 TEST(PlaneFit, SegmentsWeightedByLength) {

@@ -9,22 +9,7 @@
 #include <new>
 #include <random>
 
-// Counting global allocator (as in the contact tests). GCC flags free() in a replaced operator delete as
-// mismatched once it inlines the replaced operator new: a false positive.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-namespace {
-std::atomic<long> gAllocations{0};
-}
-void* operator new(std::size_t n) {
-  ++gAllocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { operator delete(p); }
-void operator delete[](void* p, std::size_t) noexcept { operator delete(p); }
+#include "../common/counting_allocator.hpp"
 
 namespace ballast::solver {
 namespace {
@@ -112,9 +97,9 @@ TEST(Parallel, WarmStepsDoNotAllocate) {
     sim->setGravity(Vec3(0, 0, -9.81));
     // Settle first, so that the contact lists stop growing.
     for (int i = 0; i < 6000; ++i) sim->step();
-    const long before = gAllocations.load();
+    const long before = ballast::test::allocations.load();
     for (int i = 0; i < 100; ++i) sim->step();
-    EXPECT_EQ(gAllocations.load() - before, 0) << threads << " threads";
+    EXPECT_EQ(ballast::test::allocations.load() - before, 0) << threads << " threads";
     EXPECT_GT(sim->contacts().size(), 20u);
   }
 }
