@@ -15,16 +15,19 @@ NarrowOutcome collide(const geom::ConvexPolyhedron& a, const geom::Pose& pa, con
   if (state.witness.kind != Kind::None && geom::witnessSeparates(a, pa, b, pb, state.witness))
     return separated(NarrowOutcome::CachedWitness);
 
-  // A centroid strictly inside both grains proves overlap without the O(Ea * Eb) edge search.
-  const bool hintInside = wasTouching && options.useCentroidHint && geom::contains(a, pa, state.lastCentroid, 0.0) &&
-                          geom::contains(b, pb, state.lastCentroid, 0.0);
-  if (!hintInside) {
+  // A pair that touched last step almost always still does: intersect at once (it answers "apart"
+  // exactly too) rather than first running the edge-pair search, which costs twice an intersection.
+  // A pair that did not touch first looks for a separating plane, the witness for the next steps.
+  if (!wasTouching) {
     const geom::SeparationResult sep = geom::findSeparation(a, pa, b, pb);
     if (sep.separated) {
       state.witness = sep.witness;
       return separated(NarrowOutcome::NewWitness);
     }
   }
+  // The last centroid serves the dual method as its interior point when still inside both grains.
+  const bool hintInside = wasTouching && options.useCentroidHint && options.method == geom::IntersectMethod::Dual &&
+                          geom::contains(a, pa, state.lastCentroid, 0.0) && geom::contains(b, pb, state.lastCentroid, 0.0);
   state.witness = {};
   geom::IntersectOptions io;
   io.method = options.method;
@@ -32,7 +35,16 @@ NarrowOutcome collide(const geom::ConvexPolyhedron& a, const geom::Pose& pa, con
   io.polyhedron = false;  // only volume, centroid and normal are needed here
   geom::intersect(a, pa, b, pb, ws.intersection, ws.intersect, io);
   const geom::Intersection& x = ws.intersection;
-  if (!(x.volume > 0.0)) return separated(NarrowOutcome::ZeroVolume);
+  if (!(x.volume > 0.0)) {
+    if (wasTouching) {  // just came apart: find the plane that will reject it cheaply from now on
+      const geom::SeparationResult sep = geom::findSeparation(a, pa, b, pb);
+      if (sep.separated) {
+        state.witness = sep.witness;
+        return separated(NarrowOutcome::NewWitness);
+      }
+    }
+    return separated(NarrowOutcome::ZeroVolume);
+  }
 
   if (wasTouching) ++state.age;
   else state.age = 0;

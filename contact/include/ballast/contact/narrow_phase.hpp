@@ -1,9 +1,11 @@
 // Narrow phase of one candidate pair with its persistent cache (the paper's section 3.1 and 3.2):
 //   1. the cached separating plane of the last step (one support test of each grain);
-//   2. for a pair that touched last step, the last intersection centroid: if it is still strictly inside
-//      both grains they overlap and the separation search is skipped;
-//   3. otherwise the full separation test (faces of A, faces of B, edge pairs), caching the plane found;
-//   4. the intersection polyhedron: volume, centroid and the boundary-fit normal.
+//   2. for a pair that did not touch last step, the full separation test (faces of A, faces of B, edge
+//      pairs), caching the plane found; a pair that touched goes straight to 3, since it almost always
+//      still touches and the intersection answers exactly either way (and costs half the search);
+//   3. the intersection: volume, centroid and the boundary-fit normal; a pair that has just come apart
+//      then gets its separating plane for the next steps. The last centroid, when still strictly inside
+//      both grains, is the dual method's interior point.
 #pragma once
 
 #include "ballast/geom/intersection.hpp"
