@@ -7,6 +7,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+
 #include <cstdlib>
 #include <fstream>
 #include <memory>
@@ -67,7 +69,9 @@ const Packing& packing() {
   return p;
 }
 
-std::unique_ptr<solver::Simulation> scene(int layers, int threads) {
+// `layers` copies of the packing stacked; with `grains` > 0 only that many, the lowest first (400: the
+// issue's dense packing of 400 grains, the first layer and the bottom of the second).
+std::unique_ptr<solver::Simulation> scene(int layers, int threads, int grains) {
   const Packing& p = packing();
   const double kn = 1.5e11;
   solver::SimulationOptions o;
@@ -86,19 +90,23 @@ std::unique_ptr<solver::Simulation> scene(int layers, int threads) {
   plane(Vec3(0.15, 0, 0), -Vec3::UnitX());
   plane(Vec3(0, -0.15, 0), Vec3::UnitY());
   plane(Vec3(0, 0.15, 0), -Vec3::UnitY());
+  std::vector<solver::GrainSpec> all;
   for (int layer = 0; layer < layers; ++layer)
     for (size_t i = 0; i < p.shapes.size(); ++i) {
       solver::GrainSpec g;
       g.shape = static_cast<int>(i);
       g.pose = p.poses[i];
       g.pose.t.z() += layer * p.height;
-      sim->addGrain(g);
+      all.push_back(g);
     }
+  std::stable_sort(all.begin(), all.end(), [](const solver::GrainSpec& x, const solver::GrainSpec& y) { return x.pose.t.z() < y.pose.t.z(); });
+  if (grains > 0 && grains < static_cast<int>(all.size())) all.resize(grains);
+  for (const solver::GrainSpec& g : all) sim->addGrain(g);
   return sim;
 }
 
 void BM_SolverStep(benchmark::State& state) {
-  auto sim = scene(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  auto sim = scene(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), static_cast<int>(state.range(2)));
   for (int i = 0; i < 50; ++i) sim->step();  // warm: pair caches, capacities
   solver::StageTimes sum;
   double contacts = 0, wallContacts = 0, broad = 0, narrow = 0, walls = 0;
@@ -126,11 +134,13 @@ void BM_SolverStep(benchmark::State& state) {
   state.counters["unbalanced"] = sim->measures().unbalanced;
 }
 BENCHMARK(BM_SolverStep)
-    ->ArgNames({"layers", "threads"})
-    ->Args({1, 1})
-    ->Args({1, 2})
-    ->Args({2, 1})
-    ->Args({2, 2})
+    ->ArgNames({"layers", "threads", "grains"})
+    ->Args({1, 1, 0})
+    ->Args({1, 2, 0})
+    ->Args({2, 1, 400})
+    ->Args({2, 2, 400})
+    ->Args({2, 1, 0})
+    ->Args({2, 2, 0})
     ->Unit(benchmark::kMicrosecond)
     ->UseRealTime()
     ->MinTime(3.0);
