@@ -74,12 +74,18 @@ bool witnessSeparates(const ConvexPolyhedron& a, const Pose& pa, const ConvexPol
                       SeparationWitness hint) {
   const Pose rel = relativePose(pa, pb);
   switch (hint.kind) {
-    case SeparationWitness::Kind::FaceA:
+    case SeparationWitness::Kind::FaceA: {
+      // A lies behind its own face plane: only B's support is needed.
       if (hint.i < 0 || hint.i >= a.faceCount()) return false;
-      return axisGap(a, b, rel, a.planes[hint.i].n) >= 0.0;
-    case SeparationWitness::Kind::FaceB:
+      const Plane& pl = a.planes[hint.i];
+      const Vec3 nb = rel.rotateInverse(pl.n);
+      return minDot(nb, b.vertices.data(), b.vertexCount()) + pl.n.dot(rel.t) - pl.d >= 0.0;
+    }
+    case SeparationWitness::Kind::FaceB: {
       if (hint.i < 0 || hint.i >= b.faceCount()) return false;
-      return axisGap(a, b, rel, -rel.rotate(b.planes[hint.i].n)) >= 0.0;
+      const Plane pl = transformPlane(b.planes[hint.i], rel);
+      return minDot(pl.n, a.vertices.data(), a.vertexCount()) - pl.d >= 0.0;
+    }
     case SeparationWitness::Kind::Edges: {
       if (hint.i < 0 || hint.i >= a.edgeCount() || hint.j < 0 || hint.j >= b.edgeCount()) return false;
       const Edge& e = a.edges[hint.i];
