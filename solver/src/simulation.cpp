@@ -145,6 +145,41 @@ void Simulation::setTimeStep(double dt) {
   state_.dt = dt;
 }
 
+void Simulation::restore(SimulationState state, const contact::PipelineState& pipeline, const Measures& measures) {
+  if (state_.bodies.size() > 0 || !state_.walls.empty()) throw std::invalid_argument("restore: the simulation is not empty");
+  const Bodies& b = state.bodies;
+  const size_t n = b.alive.size();
+  const int nshapes = static_cast<int>(shapes_.size());
+  const int nmat = static_cast<int>(state.materials.size());
+  if (b.blocked.size() != n || b.shape.size() != n || b.material.size() != n || b.mass.size() != n || b.inertia.size() != n ||
+      b.pose.size() != n || b.velocity.size() != n || b.angularMomentum.size() != n || b.angularVelocity.size() != n ||
+      b.externalForce.size() != n || b.externalTorque.size() != n)
+    throw std::invalid_argument("restore: body arrays of different lengths");
+  if (nmat == 0) throw std::invalid_argument("restore: no materials");
+  for (size_t i = 0; i < n; ++i)
+    if (b.shape[i] < 0 || b.shape[i] >= nshapes || b.material[i] < 0 || b.material[i] >= nmat)
+      throw std::invalid_argument("restore: body " + std::to_string(i) + " has no valid shape or material");
+  if (pipeline.bodies.size() != n || pipeline.walls.size() != state.walls.size())
+    throw std::invalid_argument("restore: the pipeline state does not match the bodies and walls");
+  for (size_t i = 0; i < n; ++i)
+    if (pipeline.bodies[i].present != (b.alive[i] != 0) || pipeline.bodies[i].shape != b.shape[i])
+      throw std::invalid_argument("restore: the pipeline state does not match body " + std::to_string(i));
+  const int slots = static_cast<int>(state.histories.size());
+  for (int s : state.freeSlots)
+    if (s < 0 || s >= slots) throw std::invalid_argument("restore: bad free slot");
+  for (const auto& p : pipeline.pairs)
+    if (p.state.shearSlot < -1 || p.state.shearSlot >= slots) throw std::invalid_argument("restore: bad shear slot");
+  for (const auto& w : pipeline.wallStates)
+    if (w.shearSlot < -1 || w.shearSlot >= slots) throw std::invalid_argument("restore: bad shear slot");
+  for (const WallBody& w : state.walls)
+    if (w.spec.wall.material < 0 || w.spec.wall.material >= nmat) throw std::invalid_argument("restore: bad wall material");
+  pipe_->restoreState(pipeline);
+  state_ = std::move(state);
+  measures_ = measures;
+  rebuildParams();
+  prepared_ = false;
+}
+
 int Simulation::addGrain(const GrainSpec& g) {
   if (g.shape < 0 || g.shape >= static_cast<int>(shapes_.size()))
     throw std::invalid_argument("grain: no shape " + std::to_string(g.shape));
@@ -574,8 +609,8 @@ void Simulation::step() {
 }
 
 StopReason Simulation::run(const StopCondition& stop, const std::function<bool(const Simulation&)>& afterStep) {
-  const std::int64_t first = state_.step;
-  const double t0 = state_.time;
+  const std::int64_t first = stop.originStep >= 0 ? stop.originStep : state_.step;
+  const double t0 = stop.originStep >= 0 ? stop.originTime : state_.time;
   for (;;) {
     const std::int64_t done = state_.step - first;
     if (stop.steps > 0 && done >= stop.steps) return StopReason::Steps;

@@ -29,6 +29,35 @@ struct EndedContact {
   int shearSlot = -1;
 };
 
+// Contact state of one (wall, body) pair, carried from step to step.
+struct WallContactState {
+  bool touching = false;
+  int age = 0;
+  int shearSlot = -1;
+};
+
+// Everything update() carries from one step to the next (for checkpoints). Restored into a pipeline
+// built over the same shapes with the same options, the next update() gives the same bits as the
+// pipeline it was saved from would have: boxes are recomputed from the poses they were fitted at, the
+// broad phase is rebuilt (its pair set is the set of overlapping boxes, whatever its history), and the
+// pair states are matched to the rebuilt pairs by key.
+struct PipelineState {
+  struct BodyRecord {
+    int shape = -1;      // -1: no body with this id was ever added
+    bool present = false;
+    geom::Pose fitted;   // pose when the fat box was last computed
+  };
+  struct PairRecord {
+    BodyPair key;
+    PairState state;
+  };
+  std::vector<BodyRecord> bodies;           // by id
+  std::vector<int> removed;                 // removed since the last update
+  std::vector<PairRecord> pairs;            // sorted by key
+  std::vector<Wall> walls;
+  std::vector<WallContactState> wallStates; // id * walls.size() + wall
+};
+
 struct PipelineStats {
   int bodies = 0;
   int refitted = 0;          // boxes recomputed this step
@@ -76,6 +105,11 @@ class ContactPipeline {
     wallContacts_[contactIndex].shearSlot = slot;
   }
 
+  PipelineState saveState() const;
+  // Into a pipeline that has no bodies and no walls yet; throws std::invalid_argument when the state
+  // does not fit the shapes (bad shape index, inconsistent sizes, unsorted pairs).
+  void restoreState(const PipelineState& state);
+
   const PipelineStats& stats() const { return stats_; }
   const SweepAndPrune& broadPhase() const { return broad_; }
 
@@ -89,11 +123,7 @@ class ContactPipeline {
     BodyPair key;
     PairState state;
   };
-  struct WallState {
-    bool touching = false;
-    int age = 0;
-    int shearSlot = -1;
-  };
+  using WallState = WallContactState;
   void syncPairs();
   void refit(int id, const geom::Pose& pose);
 
@@ -107,8 +137,7 @@ class ContactPipeline {
   std::vector<int> removed_;  // ids removed since the last update
   std::vector<std::uint8_t> removedFlag_;
   std::vector<Wall> walls_;
-  std::vector<WallState> wallStates_;  // wall * stride + id
-  int wallStride_ = 0;
+  std::vector<WallState> wallStates_;  // id * walls + wall
   std::vector<Pair> pairs_, nextPairs_;  // aligned with broad_.pairs()
   std::uint64_t pairsVersion_ = ~std::uint64_t{0};
   std::vector<ContactGeometry> contacts_, wallContacts_;

@@ -174,6 +174,10 @@ struct StopCondition {
   double time = 0.0;        // > 0: at most this much simulated time
   double unbalanced = 0.0;  // > 0: stop when the unbalanced-force ratio falls below
   std::int64_t minSteps = 0;  // the unbalanced test starts after this many steps
+  // Where the counts start: < 0, at the run() call; otherwise this step and `originTime` (a stage that
+  // began before a restart continues to the same stop).
+  std::int64_t originStep = -1;
+  double originTime = 0.0;
 };
 
 class Simulation {
@@ -218,7 +222,16 @@ class Simulation {
 
   // --- results ---
   const SimulationState& state() const { return state_; }
-  SimulationState& mutableState() { return state_; }  // for checkpoint restore
+  SimulationState& mutableState() { return state_; }
+
+  // --- checkpoints ---
+  // Everything the next step depends on: the state, the pipeline's carried state and the measures of
+  // the last step (a stop condition reads them before the next step). Restoring all three into a
+  // simulation built over the same shapes and options, with no grains or walls added, continues with
+  // the same bits as the simulation they were taken from, whatever the thread counts.
+  contact::PipelineState pipelineState() const { return pipe_->saveState(); }
+  // Throws std::invalid_argument when the state does not fit the shapes or the simulation is not empty.
+  void restore(SimulationState state, const contact::PipelineState& pipeline, const Measures& measures);
   const Bodies& bodies() const { return state_.bodies; }
   const WallBody& wall(int w) const { return state_.walls[w]; }
   int wallCount() const { return static_cast<int>(state_.walls.size()); }
