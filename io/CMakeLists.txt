@@ -10,6 +10,8 @@ add_library(ballast_io
   src/snapshot.cpp
   src/shape_library.cpp
   src/scene.cpp
+  src/checkpoint.cpp
+  src/scene_run.cpp
 )
 add_library(ballast::io ALIAS ballast_io)
 target_include_directories(ballast_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

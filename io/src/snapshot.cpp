@@ -119,18 +119,33 @@ SnapshotSeries::SnapshotSeries(std::string folder, std::string prefix, WallDrawi
       contacts_(folder_ + "/" + prefix_ + "_contacts.pvd"),
       walls_(folder_ + "/" + prefix_ + "_walls.pvd") {}
 
-void SnapshotSeries::write(const solver::Simulation& sim) {
+std::string SnapshotSeries::fileName(const char* dataset, int index) const {
   char number[16];
-  std::snprintf(number, sizeof number, "%06d", count_);
-  const std::string g = prefix_ + "_grains_" + number + ".vtu";
-  const std::string c = prefix_ + "_contacts_" + number + ".vtu";
-  const std::string w = prefix_ + "_walls_" + number + ".vtu";
+  std::snprintf(number, sizeof number, "%06d", index);
+  return prefix_ + "_" + dataset + "_" + number + ".vtu";
+}
+
+void SnapshotSeries::resume(const std::vector<double>& times) {
+  for (double t : times) {
+    grains_.add(t, fileName("grains", count_));
+    contacts_.add(t, fileName("contacts", count_));
+    walls_.add(t, fileName("walls", count_));
+    times_.push_back(t);
+    ++count_;
+  }
+}
+
+void SnapshotSeries::write(const solver::Simulation& sim) {
+  const std::string g = fileName("grains", count_);
+  const std::string c = fileName("contacts", count_);
+  const std::string w = fileName("walls", count_);
   writeVtu(folder_ + "/" + g, grainsMesh(sim));
   writeVtu(folder_ + "/" + c, contactsMesh(sim));
   writeVtu(folder_ + "/" + w, wallsMesh(sim, drawing_));
   grains_.add(sim.time(), g);
   contacts_.add(sim.time(), c);
   walls_.add(sim.time(), w);
+  times_.push_back(sim.time());
   ++count_;
 }
 

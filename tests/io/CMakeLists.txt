@@ -21,3 +21,9 @@ gtest_discover_tests(io_scene_tests DISCOVERY_TIMEOUT 60)
 add_executable(io_snapshot_tests test_snapshot.cpp)
 target_link_libraries(io_snapshot_tests PRIVATE ballast::io ballast::solver ${VTK_LIBRARIES} GTest::gtest_main ballast_warnings)
 gtest_discover_tests(io_snapshot_tests DISCOVERY_TIMEOUT 60)
+
+# Checkpoints: bit-exact restart, deterministic files, refusal of broken ones.
+add_executable(io_checkpoint_tests test_checkpoint.cpp)
+target_link_libraries(io_checkpoint_tests PRIVATE ballast::io GTest::gtest_main ballast_warnings)
+target_compile_definitions(io_checkpoint_tests PRIVATE BALLAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(io_checkpoint_tests DISCOVERY_TIMEOUT 60)

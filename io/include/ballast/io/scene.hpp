@@ -6,6 +6,7 @@
 
 #include "ballast/solver/simulation.hpp"
 
+#include <csignal>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -51,6 +52,7 @@ struct SceneOutput {
 
 struct Scene {
   std::string file;  // the scene file, for messages
+  std::string text, baseDir;  // its content and the folder relative paths start from (for checkpoints)
   solver::SimulationOptions options;
   bool dtGiven = false;
   std::vector<solver::Material> materials;
@@ -70,15 +72,47 @@ Scene parseScene(const std::string& text, const std::string& name, const std::st
 // The simulation of the scene (threads: > 0 overrides the scene's).
 std::unique_ptr<solver::Simulation> buildSimulation(const Scene& scene, int threads = 0);
 
+// Checkpoints of a running scene, and the flag that stops it early (set by a signal handler).
+struct RunControl {
+  std::string checkpoint;            // checkpoint file; "" writes none
+  std::int64_t checkpointEvery = 0;  // > 0: also every this many steps
+  double checkpointMinutes = 0.0;    // > 0: also every this many minutes of wall time
+  const volatile std::sig_atomic_t* interrupt = nullptr;  // non-zero: checkpoint after this step and stop
+};
+
+// Where a restarted run picks up: the stage under way, the step and time it began at, the history so far.
+struct RunResume {
+  int stage = 0;
+  std::int64_t originStep = 0;
+  double originTime = 0.0;
+  std::string history;
+  std::vector<solver::StopReason> reasons;
+};
+
 struct RunSummary {
   std::int64_t steps = 0;
   double time = 0.0, wallSeconds = 0.0;
-  std::vector<solver::StopReason> reasons;  // per stage
+  std::vector<solver::StopReason> reasons;  // per finished stage
+  bool interrupted = false;                 // stopped by RunControl::interrupt, after a checkpoint
+  int checkpoints = 0;                      // written by this call
 };
 
-// Runs every stage, writing the history CSV (atomically at the end and after each stage) and the final
-// state into `outDir`; progress lines go to `log` when given. Throws OutputError when a file cannot be
-// written.
-RunSummary runScene(const Scene& scene, solver::Simulation& sim, const std::string& outDir, std::FILE* log = nullptr);
+// Runs the stages (from `resume` when given), writing the history CSV (atomically after each stage and
+// when interrupted) and the final state into `outDir`; progress lines go to `log` when given. Throws
+// OutputError when a file cannot be written.
+RunSummary runScene(const Scene& scene, solver::Simulation& sim, const std::string& outDir, std::FILE* log = nullptr,
+                    const RunControl& control = {}, const RunResume* resume = nullptr);
+
+// A run continued from a checkpoint that runScene wrote: the scene (parsed again from the text the
+// checkpoint carries; the files it names are read again, its grains come from the checkpoint), the
+// simulation in the checkpoint's state, where to resume and the original output folder. InputError
+// for a foreign, broken or other-version checkpoint, or one written by another command.
+struct RestartedRun {
+  Scene scene;
+  std::unique_ptr<solver::Simulation> sim;
+  RunResume resume;
+  std::string outDir;
+};
+RestartedRun restartScene(const std::string& checkpoint, int threads = 0);
 
 }  // namespace ballast::io

@@ -16,6 +16,7 @@
 #include "ballast/solver/simulation.hpp"
 
 #include <string>
+#include <vector>
 
 namespace ballast::io {
 
@@ -38,12 +39,18 @@ class SnapshotSeries {
   // Writes the three datasets of the current state; throws OutputError when a file cannot be written.
   void write(const solver::Simulation& sim);
   int count() const { return count_; }
+  // Simulation times of the snapshots written so far; resume() takes them back (a restarted run
+  // continues the numbering and the collections).
+  const std::vector<double>& times() const { return times_; }
+  void resume(const std::vector<double>& times);
 
  private:
   std::string folder_, prefix_;
   WallDrawing drawing_;
   PvdCollection grains_, contacts_, walls_;
   int count_ = 0;
+  std::vector<double> times_;
+  std::string fileName(const char* dataset, int index) const;
 };
 
 }  // namespace ballast::io
