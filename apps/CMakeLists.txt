@@ -3,6 +3,7 @@ find_package(CLI11 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 add_executable(ballast
   main.cpp
+  interrupt.cpp
   cmd_intersect.cpp
   cmd_shapes.cpp
   cmd_run.cpp

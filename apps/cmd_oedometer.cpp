@@ -1,5 +1,6 @@
 // `ballast oedometer`: the paper's large oedometer test end to end (apps/oedometer/experiment.hpp).
 #include "commands.hpp"
+#include "interrupt.hpp"
 
 #include "ballast/io/files.hpp"
 #include "oedometer/experiment.hpp"
@@ -15,10 +16,14 @@ void addOedometerCommand(CLI::App& app, int& exitCode) {
       "The paper's large oedometer test: ~400 Voronoi grains placed in a 300 mm steel cylinder, free fall under\n"
       "5 g with friction 0.1 rad, trim at 0.18 m, steel plate with 250 N, settling, then a half-sine load up to\n"
       "1.5 MN and back over 0.5 s. Writes load_displacement.csv (t, F, u), stress_volume.csv (t, sigma, V/V0),\n"
-      "summary.json, oedometer.log and VTU/PVD snapshots (start of loading, maximum load, after unloading) into\n"
-      "--out. The configuration is checked before any work starts; bad values exit with code 2.");
+      "summary.json, config.toml (the effective parameters), oedometer.log and VTU/PVD snapshots (start of\n"
+      "loading, maximum load, after unloading) into --out. The configuration is checked before any work starts;\n"
+      "bad values exit with code 2. SIGINT or SIGTERM writes OUT/restart.ckpt and stops (exit code 128 + signal);\n"
+      "--restart continues from it with the same bits.");
   struct Options {
-    std::string preset = "soft", config, out = "oedometer-out";
+    std::string preset = "soft", config, out = "oedometer-out", restart, checkpoint;
+    std::int64_t checkpointEvery = 0;
+    double checkpointMinutes = 10.0;
     std::uint64_t seed = 1;
     int threads = 1;
     int grains = 0;
@@ -31,22 +36,53 @@ void addOedometerCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--seed", o->seed, "seed of the grain shapes and their placement");
   cmd->add_option("--threads", o->threads, "worker threads (the results do not depend on it)")->check(CLI::Range(1, 256));
   cmd->add_option("--grains", o->grains, "grains to place (default 400, as the paper)")->check(CLI::PositiveNumber);
-  cmd->add_option("--out", o->out, "run folder (created if missing)");
+  cmd->add_option("--out", o->out, "run folder (created if missing; on restart: default the original one)");
+  cmd->add_option("--restart", o->restart, "continue from this checkpoint (its config and run folder are in it)");
+  cmd->add_option("--checkpoint", o->checkpoint, "checkpoint file (default: OUT/restart.ckpt)");
+  cmd->add_option("--checkpoint-every", o->checkpointEvery, "also write the checkpoint every N steps (default: 0, off)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--checkpoint-minutes", o->checkpointMinutes,
+                  "also write the checkpoint every M minutes of wall time (default: 10; 0: off)")
+      ->check(CLI::NonNegativeNumber);
   cmd->callback([&exitCode, o, cmd] {
     OedometerConfig c;
     try {
-      applyPreset(c, o->preset);
-      if (!o->config.empty()) loadConfig(c, o->config);
-      // The command line wins over the config file.
-      if (cmd->count("--preset") && !o->config.empty()) applyPreset(c, o->preset);
-      if (cmd->count("--seed")) c.seed = o->seed;
-      if (cmd->count("--threads")) c.threads = o->threads;
-      if (o->grains > 0) c.grains = o->grains, c.placementTrials = std::max(c.placementTrials, 50 * c.grains);
-      validate(c, o->config.empty() ? "command line" : o->config);
-      std::error_code ec;
-      std::filesystem::create_directories(o->out, ec);
-      if (ec) throw io::OutputError("cannot create " + o->out + ": " + ec.message());
-      runOedometer(c, o->out, stderr);
+      OedometerControl control;
+      control.checkpointEvery = o->checkpointEvery;
+      control.checkpointMinutes = o->checkpointMinutes;
+      control.interrupt = interruptFlag();
+      OedometerResult r;
+      installInterruptHandlers();
+      if (!o->restart.empty()) {
+        for (const char* opt : {"--preset", "--config", "--seed", "--grains"})
+          if (cmd->count(opt))
+            throw io::InputError("command line", 0, std::string(opt) + ": the parameters of a restarted run come from its checkpoint");
+        const std::string out = cmd->count("--out") ? o->out : std::string();
+        control.checkpoint = o->checkpoint.empty() ? o->restart : o->checkpoint;
+        r = resumeOedometer(o->restart, out, cmd->count("--threads") ? o->threads : 0, stderr, control);
+      } else {
+        applyPreset(c, o->preset);
+        if (!o->config.empty()) loadConfig(c, o->config);
+        // The command line wins over the config file.
+        if (cmd->count("--preset") && !o->config.empty()) applyPreset(c, o->preset);
+        if (cmd->count("--seed")) c.seed = o->seed;
+        if (cmd->count("--threads")) c.threads = o->threads;
+        if (o->grains > 0) c.grains = o->grains, c.placementTrials = std::max(c.placementTrials, 50 * c.grains);
+        validate(c, o->config.empty() ? "command line" : o->config);
+        std::error_code ec;
+        std::filesystem::create_directories(o->out, ec);
+        if (ec) throw io::OutputError("cannot create " + o->out + ": " + ec.message());
+        io::writeFileAtomically(o->out + "/config.toml", [&](std::ostream& f) { f << configToml(c); });
+        control.checkpoint = o->checkpoint.empty() ? o->out + "/restart.ckpt" : o->checkpoint;
+        r = runOedometer(c, o->out, stderr, control);
+      }
+      if (r.interrupted) {
+        const int sig = *interruptFlag();
+        std::fprintf(stderr, "ballast oedometer: interrupted by %s; checkpoint written to %s\ncontinue with: ballast oedometer --restart %s\n",
+                     signalName(sig).c_str(), control.checkpoint.c_str(), control.checkpoint.c_str());
+        exitCode = 128 + sig;
+        return;
+      }
       exitCode = 0;
     } catch (const io::InputError& e) {
       std::fprintf(stderr, "ballast oedometer: %s\n", e.what());

@@ -1,6 +1,7 @@
 #include "experiment.hpp"
 
 #include "ballast/geom/separation.hpp"
+#include "ballast/io/checkpoint.hpp"
 #include "ballast/io/files.hpp"
 #include "ballast/io/snapshot.hpp"
 #include "ballast/shapegen/random.hpp"
@@ -9,6 +10,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
+#include <memory>
 #include <fstream>
 #include <iomanip>
 #include <limits>
@@ -123,13 +126,19 @@ void validate(const OedometerConfig& c, const std::string& file) {
 }
 
 void loadConfig(OedometerConfig& c, const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw io::InputError(path, 0, "cannot open the config file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  loadConfigText(c, text.str(), path);
+}
+
+void loadConfigText(OedometerConfig& c, const std::string& text, const std::string& path) {
   toml::table root;
   try {
-    root = toml::parse_file(path);
+    root = toml::parse(text, path);
   } catch (const toml::parse_error& e) {
     throw io::InputError(path, static_cast<int>(e.source().begin.line), std::string(e.description()));
-  } catch (const std::exception& e) {
-    throw io::InputError(path, 0, e.what());
   }
   auto line = [](const toml::node& n) { return static_cast<int>(n.source().begin.line); };
   auto number = [&](const toml::node& n, const std::string& key) {
@@ -140,17 +149,19 @@ void loadConfig(OedometerConfig& c, const std::string& path) {
     if (auto v = n.as_integer()) return v->get();
     throw io::InputError(path, line(n), key + ": expected an integer");
   };
+  if (const toml::node* node = root.get("preset")) {
+    auto s = node->value<std::string>();
+    if (!s) throw io::InputError(path, line(*node), "preset: expected a string");
+    try {
+      applyPreset(c, *s);
+    } catch (const std::invalid_argument& e) {
+      throw io::InputError(path, line(*node), std::string("preset: ") + e.what());
+    }
+  }
   for (auto&& [k, node] : root) {
     const std::string key(k.str());
-    if (key == "preset") {
-      auto s = node.value<std::string>();
-      if (!s) throw io::InputError(path, line(node), "preset: expected a string");
-      try {
-        applyPreset(c, *s);
-      } catch (const std::invalid_argument& e) {
-        throw io::InputError(path, line(node), std::string("preset: ") + e.what());
-      }
-    } else if (key == "seed") c.seed = static_cast<std::uint64_t>(integer(node, key));
+    if (key == "preset") continue;  // applied above
+    if (key == "seed") c.seed = static_cast<std::uint64_t>(integer(node, key));
     else if (key == "threads") c.threads = static_cast<int>(integer(node, key));
     else if (key == "grains") c.grains = static_cast<int>(integer(node, key));
     else if (key == "placement_trials") c.placementTrials = static_cast<int>(integer(node, key));
@@ -188,6 +199,46 @@ void loadConfig(OedometerConfig& c, const std::string& path) {
   validate(c, path);
 }
 
+std::string configToml(const OedometerConfig& c) {
+  std::ostringstream o;
+  o << std::setprecision(17);
+  // %.17g round-trips every double; integers are written as such.
+  o << "preset = \"" << c.preset << "\"\n"
+    << "seed = " << static_cast<std::int64_t>(c.seed) << "\nthreads = " << c.threads << "\ngrains = " << c.grains
+    << "\nplacement_trials = " << c.placementTrials << "\n";
+  auto num = [&](const char* key, double v) { o << key << " = " << v << (std::floor(v) == v && std::abs(v) < 1e15 ? ".0" : "") << "\n"; };
+  num("scale_min", c.shapes.scale[0].min);
+  num("scale_max", c.shapes.scale[0].max);
+  num("radius", c.radius);
+  num("fill_height", c.fillHeight);
+  num("trim_height", c.trimHeight);
+  num("ballast_kn", c.ballastKn);
+  num("shear_ratio", c.shearRatio);
+  num("ballast_friction", c.ballastFriction);
+  num("ballast_density", c.ballastDensity);
+  num("steel_kn_factor", c.steelKnFactor);
+  num("steel_friction", c.steelFriction);
+  num("steel_density", c.steelDensity);
+  num("dt", c.dt);
+  num("damping", c.damping);
+  num("gravity", c.gravity);
+  num("deposition_gravity_factor", c.depositionGravityFactor);
+  num("deposition_friction", c.depositionFriction);
+  num("unbalanced", c.unbalanced);
+  num("deposition_min_time", c.depositionMinTime);
+  num("deposition_max_time", c.depositionMaxTime);
+  num("plate_thickness", c.plateThickness);
+  num("surcharge", c.surcharge);
+  num("settle_min_time", c.settleMinTime);
+  num("settle_max_time", c.settleMaxTime);
+  num("peak_force", c.peakForce);
+  num("load_duration", c.loadDuration);
+  o << "record_points = " << c.recordPoints << "\n";
+  num("unload_tail", c.unloadTail);
+  o << "snapshot_every = " << c.snapshotEvery << "\n";
+  return o.str();
+}
+
 PlacedGrains placeGrains(const OedometerConfig& c) {
   PlacedGrains out;
   std::vector<double> radius;
@@ -221,192 +272,373 @@ PlacedGrains placeGrains(const OedometerConfig& c) {
   return out;
 }
 
-OedometerResult runOedometer(const OedometerConfig& c, const std::string& outDir, std::FILE* progress) {
-  const auto start = Clock::now();
-  OedometerResult res;
-  Log log{progress, std::ofstream(outDir + "/oedometer.log")};
-  if (!log.file) throw io::OutputError("cannot write " + outDir + "/oedometer.log");
-  log.line("ballast oedometer: preset " + c.preset + ", seed " + std::to_string(c.seed) + ", " +
-           std::to_string(c.threads) + " thread(s)");
+namespace {
 
-  // 1. Placement.
-  auto t = Clock::now();
-  PlacedGrains placed = placeGrains(c);
-  res.placed = static_cast<int>(placed.poses.size());
-  res.trials = placed.trials;
-  log.line(fmt("placement: %.0f grains in %.0f trials (%.2f s)", res.placed, res.trials, seconds(t)));
-  if (res.placed == 0) throw std::runtime_error("no grain could be placed");
+// The run's own state besides the simulation: what the checkpoint carries (payload "oedometer").
+struct Progress {
+  int phase = 0;                  // 0 deposition, 1 settling, 2 loading, 3 done
+  std::int64_t originStep = 0;    // where the phase under way began
+  double originTime = 0.0;
+  double phaseWallBefore = 0.0;   // wall seconds of that phase before a restart
+  double wallBefore = 0.0;        // wall seconds of the whole run before a restart
+  int plateWall = -1;
+  double loadStart = 0.0, plateStart = 0.0;  // t0 and z0 of the loading
+  std::int64_t every = 1;         // loading samples every this many steps
+  std::vector<double> ts, fs, us, reaction;
+  bool peakShot = false;
+  std::vector<double> snapshotTimes;
+};
 
-  solver::Material ballast{"ballast", c.ballastKn, c.ballastKn * c.shearRatio, c.depositionFriction, c.ballastDensity};
-  const double steelKn = c.steelKnFactor * c.ballastKn;
-  solver::Material steel{"steel", steelKn, steelKn * c.shearRatio, c.steelFriction, c.steelDensity};
-  solver::SimulationOptions opt;
-  opt.dt = c.dt;
-  opt.gravity = Vec3(0, 0, -c.depositionGravityFactor * c.gravity);
-  opt.damping = c.damping;
-  opt.threads = c.threads;
-  solver::Simulation sim(placed.shapes, {ballast, steel}, opt);
-  for (size_t i = 0; i < placed.poses.size(); ++i) {
-    solver::GrainSpec g;
-    g.shape = static_cast<int>(i);
-    g.material = 0;
-    g.pose = placed.poses[i];
-    sim.addGrain(g);
+void putDoubles(io::BinaryWriter& w, const std::vector<double>& v) { w.putVector(v); }
+
+class Experiment {
+ public:
+  Experiment(const OedometerConfig& c, std::string outDir, std::FILE* progress, const OedometerControl& control,
+             bool append)
+      : c_(c), out_(std::move(outDir)), control_(control),
+        log_{progress, std::ofstream(out_ + "/oedometer.log", append ? std::ios::app : std::ios::trunc)} {
+    if (!log_.file) throw io::OutputError("cannot write " + out_ + "/oedometer.log");
+    io::WallDrawing drawing;
+    drawing.planeHalfSize = c.radius * 1.05;
+    drawing.cylinderTop = std::max(c.trimHeight * 1.2, 0.2);
+    snapshots_ = std::make_unique<io::SnapshotSeries>(out_, "oedometer", drawing);
   }
-  solver::WallSpec floor;
-  floor.wall = contact::Wall::plane(Vec3::Zero(), Vec3::UnitZ(), 1);
-  floor.name = "floor";
-  sim.addWall(floor);
-  solver::WallSpec cylinder;
-  cylinder.wall = contact::Wall::cylinder(Vec3::Zero(), c.radius, 1);
-  cylinder.name = "cylinder";
-  sim.addWall(cylinder);
-  const auto est = sim.estimateTimeStep();
-  log.line(fmt("time step %.3g s (estimate from the stiffest contact and lightest grain: %.3g s, critical %.3g s)",
-               c.dt, est.dt, est.critical));
 
-  io::WallDrawing drawing;
-  drawing.planeHalfSize = c.radius * 1.05;
-  drawing.cylinderTop = std::max(c.trimHeight * 1.2, 0.2);
-  io::SnapshotSeries snapshots(outDir, "oedometer", drawing);
+  // Placement and the simulation of the placed grains.
+  void start() {
+    log_.line("ballast oedometer: preset " + c_.preset + ", seed " + std::to_string(c_.seed) + ", " +
+              std::to_string(c_.threads) + " thread(s)");
+    auto t = Clock::now();
+    PlacedGrains placed = placeGrains(c_);
+    res_.placed = static_cast<int>(placed.poses.size());
+    res_.trials = placed.trials;
+    log_.line(fmt("placement: %.0f grains in %.0f trials (%.2f s)", res_.placed, res_.trials, seconds(t)));
+    if (res_.placed == 0) throw std::runtime_error("no grain could be placed");
+    solver::SimulationOptions opt;
+    opt.dt = c_.dt;
+    opt.gravity = Vec3(0, 0, -c_.depositionGravityFactor * c_.gravity);
+    opt.damping = c_.damping;
+    opt.threads = c_.threads;
+    sim_ = std::make_unique<solver::Simulation>(placed.shapes, std::vector<solver::Material>{ballast(c_.depositionFriction), steel()}, opt);
+    for (size_t i = 0; i < placed.poses.size(); ++i) {
+      solver::GrainSpec g;
+      g.shape = static_cast<int>(i);
+      g.material = 0;
+      g.pose = placed.poses[i];
+      sim_->addGrain(g);
+    }
+    solver::WallSpec floor;
+    floor.wall = contact::Wall::plane(Vec3::Zero(), Vec3::UnitZ(), 1);
+    floor.name = "floor";
+    sim_->addWall(floor);
+    solver::WallSpec cylinder;
+    cylinder.wall = contact::Wall::cylinder(Vec3::Zero(), c_.radius, 1);
+    cylinder.name = "cylinder";
+    sim_->addWall(cylinder);
+    const auto est = sim_->estimateTimeStep();
+    log_.line(fmt("time step %.3g s (estimate from the stiffest contact and lightest grain: %.3g s, critical %.3g s)",
+                  c_.dt, est.dt, est.critical));
+  }
 
-  auto phase = [&](const std::string& name, const solver::StopCondition& stop, double height, auto&& observer) {
-    PhaseSummary p;
-    p.name = name;
-    const double t0 = sim.time();
-    const std::int64_t s0 = sim.stepCount();
+  // From a checkpoint's simulation and payload.
+  void resume(std::unique_ptr<solver::Simulation> sim, io::BinaryReader& r) {
+    sim_ = std::move(sim);
+    p_.phase = r.get<std::int32_t>("phase");
+    if (p_.phase < 0 || p_.phase > 2) r.fail("phase", "out of range");
+    p_.originStep = r.get<std::int64_t>("phase origin");
+    p_.originTime = r.get<double>("phase origin");
+    p_.phaseWallBefore = r.get<double>("phase wall time");
+    p_.wallBefore = r.get<double>("wall time");
+    p_.plateWall = r.get<std::int32_t>("plate");
+    if (p_.plateWall >= sim_->wallCount() || (p_.phase > 0 && p_.plateWall < 0)) r.fail("plate", "no such wall");
+    p_.loadStart = r.get<double>("loading origin");
+    p_.plateStart = r.get<double>("loading origin");
+    p_.every = r.get<std::int64_t>("sampling");
+    if (p_.every < 1) r.fail("sampling", "out of range");
+    p_.ts = r.getVector<double>("samples");
+    p_.fs = r.getVector<double>("samples");
+    p_.us = r.getVector<double>("samples");
+    p_.reaction = r.getVector<double>("samples");
+    if (p_.fs.size() != p_.ts.size() || p_.us.size() != p_.ts.size() || p_.reaction.size() != p_.ts.size())
+      r.fail("samples", "columns of different lengths");
+    p_.peakShot = r.get<std::uint8_t>("peak snapshot") != 0;
+    p_.snapshotTimes = r.getVector<double>("snapshot times");
+    res_.placed = r.get<std::int32_t>("grains placed");
+    res_.kept = r.get<std::int32_t>("grains kept");
+    res_.trials = r.get<std::int32_t>("placement trials");
+    const auto n = r.get<std::uint32_t>("phases");
+    if (n > 3) r.fail("phases", "out of range");
+    for (std::uint32_t i = 0; i < n; ++i) {
+      PhaseSummary ph;
+      ph.name = r.getString("phase name");
+      ph.simulatedTime = r.get<double>("phase"), ph.wallSeconds = r.get<double>("phase");
+      ph.steps = r.get<std::int64_t>("phase"), ph.grains = r.get<std::int32_t>("phase");
+      ph.porosity = r.get<double>("phase");
+      ph.stop = r.getString("phase stop");
+      res_.phases.push_back(ph);
+    }
+    if (!r.atEnd()) r.fail("end", "unexpected bytes after the runner state");
+    snapshots_->resume(p_.snapshotTimes);
+    resuming_ = true;
+    log_.line(fmt("resumed at step %.0f, t = %.6g s, in phase %.0f", static_cast<double>(sim_->stepCount()), sim_->time(),
+                  p_.phase));
+  }
+
+  // Runs the remaining phases; false when interrupted (after writing the checkpoint).
+  bool run() {
+    if (p_.phase == 0) {
+      solver::StopCondition deposit;
+      deposit.time = c_.depositionMaxTime;
+      deposit.unbalanced = c_.unbalanced;
+      deposit.minSteps = static_cast<std::int64_t>(c_.depositionMinTime / c_.dt);
+      if (!phase("deposition", deposit, 0.0)) return false;
+    }
+    if (p_.phase == 1) {
+      if (!resuming_) {
+        const int removed = sim_->removeGrainsAbove(c_.trimHeight);
+        res_.kept = res_.placed - removed;
+        log_.line(fmt("trim: %.0f grains above %.3f m removed, %.0f kept", removed, c_.trimHeight, res_.kept));
+        solver::WallSpec plate;
+        plate.wall = contact::Wall::plane(Vec3(0, 0, topOfGrains(*sim_)), -Vec3::UnitZ(), 1);
+        plate.name = "plate";
+        plate.motion = solver::WallMotion::Force;
+        plate.mass = c_.steelDensity * M_PI * c_.radius * c_.radius * c_.plateThickness;
+        plate.force = solver::TimeFunction::constant(c_.surcharge);
+        p_.plateWall = sim_->addWall(plate);
+        sim_->setGravity(Vec3(0, 0, -c_.gravity));
+        sim_->setMaterial(0, ballast(c_.ballastFriction));
+      }
+      solver::StopCondition settle;
+      settle.time = c_.settleMaxTime;
+      settle.unbalanced = c_.unbalanced;
+      settle.minSteps = static_cast<std::int64_t>(c_.settleMinTime / c_.dt);
+      if (!phase("settling", settle, -1.0)) return false;
+      res_.phases.back().porosity = porosity(*sim_, c_.radius, plateZ());
+    }
+    if (p_.phase == 2) {
+      if (!resuming_) {
+        p_.loadStart = sim_->time();
+        p_.plateStart = plateZ();
+        sim_->wallSpec(p_.plateWall).force = solver::TimeFunction::pulse(
+            solver::TimeFunction::Kind::HalfSine, c_.surcharge, c_.peakForce - c_.surcharge, p_.loadStart, c_.loadDuration);
+        snapshots_->write(*sim_);
+        p_.every = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::llround(c_.loadDuration / c_.dt / c_.recordPoints)));
+      }
+      solver::StopCondition load;
+      load.time = c_.loadDuration + c_.unloadTail;
+      if (!phase("loading", load, -1.0)) return false;
+      res_.phases.back().porosity = porosity(*sim_, c_.radius, plateZ());
+      snapshots_->write(*sim_);
+    }
+    return true;
+  }
+
+  OedometerResult finish() {
+    const auto& us = p_.us;
+    const auto& fs = p_.fs;
+    res_.peakDisplacement = 0.0;
+    for (double u : us) res_.peakDisplacement = std::min(res_.peakDisplacement, u);
+    res_.residualDisplacement = us.empty() ? 0.0 : us.back();
+    {
+      // Least-squares slope of F against u on the unloading branch while |F| is above half the peak.
+      size_t peak = 0;
+      for (size_t i = 0; i < fs.size(); ++i)
+        if (fs[i] < fs[peak]) peak = i;
+      double su = 0, sf = 0, suu = 0, suf = 0;
+      int n = 0;
+      for (size_t i = peak; i < fs.size(); ++i) {
+        if (-fs[i] < 0.5 * c_.peakForce) break;
+        su += us[i], sf += fs[i], suu += us[i] * us[i], suf += us[i] * fs[i], ++n;
+      }
+      const double den = n * suu - su * su;
+      res_.unloadingStiffness = n >= 2 && den > 0 ? (n * suf - su * sf) / den : 0.0;
+    }
+    res_.steps = sim_->stepCount();
+    res_.wallSeconds = p_.wallBefore + seconds(started_);
+
+    const double area = M_PI * 0.15 * 0.15;  // the paper's sigma = -F / (pi 0.15^2)
+    io::writeFileAtomically(out_ + "/load_displacement.csv", [&](std::ostream& o) {
+      o << std::setprecision(10) << "t,F,u,plate_reaction\n";
+      for (size_t i = 0; i < p_.ts.size(); ++i) o << p_.ts[i] << ',' << fs[i] << ',' << us[i] << ',' << p_.reaction[i] << '\n';
+    });
+    io::writeFileAtomically(out_ + "/stress_volume.csv", [&](std::ostream& o) {
+      o << std::setprecision(10) << "t,sigma,V_over_V0\n";
+      for (size_t i = 0; i < p_.ts.size(); ++i) o << p_.ts[i] << ',' << -fs[i] / area << ',' << (0.15 + us[i]) / 0.15 << '\n';
+    });
+    io::writeFileAtomically(out_ + "/summary.json", [&](std::ostream& o) {
+      o << std::setprecision(10) << "{\n  \"preset\": \"" << c_.preset << "\",\n  \"seed\": " << c_.seed
+        << ",\n  \"threads\": " << c_.threads << ",\n  \"dt\": " << c_.dt << ",\n  \"ballast_kn\": " << c_.ballastKn
+        << ",\n  \"grains_placed\": " << res_.placed << ",\n  \"placement_trials\": " << res_.trials
+        << ",\n  \"grains_kept\": " << res_.kept << ",\n  \"peak_displacement\": " << res_.peakDisplacement
+        << ",\n  \"residual_displacement\": " << res_.residualDisplacement
+        << ",\n  \"unloading_stiffness\": " << res_.unloadingStiffness << ",\n  \"steps\": " << res_.steps
+        << ",\n  \"wall_seconds\": " << res_.wallSeconds << ",\n  \"restarted\": " << (restarted_ ? "true" : "false")
+        << ",\n  \"phases\": [";
+      for (size_t i = 0; i < res_.phases.size(); ++i) {
+        const PhaseSummary& ph = res_.phases[i];
+        o << (i ? "," : "") << "\n    {\"name\": \"" << ph.name << "\", \"simulated_time\": " << ph.simulatedTime
+          << ", \"steps\": " << ph.steps << ", \"wall_seconds\": " << ph.wallSeconds << ", \"grains\": " << ph.grains
+          << ", \"porosity\": " << ph.porosity << ", \"stop\": \"" << ph.stop << "\"}";
+      }
+      o << "\n  ]\n}\n";
+    });
+    log_.line(fmt("done: peak u %.4g m, residual u %.4g m, unloading stiffness %.4g N/m, %.0f steps, %.1f s wall",
+                  res_.peakDisplacement, res_.residualDisplacement, res_.unloadingStiffness,
+                  static_cast<double>(res_.steps), res_.wallSeconds));
+    return res_;
+  }
+
+  OedometerResult interrupted() {
+    res_.interrupted = true;
+    res_.steps = sim_->stepCount();
+    res_.wallSeconds = p_.wallBefore + seconds(started_);
+    log_.line(fmt("interrupted at step %.0f, t = %.6g s; checkpoint written", static_cast<double>(res_.steps), sim_->time()));
+    return res_;
+  }
+
+  void markRestarted() { restarted_ = true; }
+
+ private:
+  solver::Material ballast(double friction) const {
+    return {"ballast", c_.ballastKn, c_.ballastKn * c_.shearRatio, friction, c_.ballastDensity};
+  }
+  solver::Material steel() const {
+    const double kn = c_.steelKnFactor * c_.ballastKn;
+    return {"steel", kn, kn * c_.shearRatio, c_.steelFriction, c_.steelDensity};
+  }
+  double plateZ() const { return sim_->pipeline().wall(p_.plateWall).point.z(); }
+
+  void checkpoint(double phaseWall) {
+    io::BinaryWriter w;
+    w.putString(configToml(c_));
+    w.putString(out_);
+    w.put<std::int32_t>(p_.phase);
+    w.put(p_.originStep);
+    w.put(p_.originTime);
+    w.put(phaseWall);
+    w.put(p_.wallBefore + seconds(started_));
+    w.put<std::int32_t>(p_.plateWall);
+    w.put(p_.loadStart);
+    w.put(p_.plateStart);
+    w.put(p_.every);
+    putDoubles(w, p_.ts), putDoubles(w, p_.fs), putDoubles(w, p_.us), putDoubles(w, p_.reaction);
+    w.put<std::uint8_t>(p_.peakShot);
+    putDoubles(w, snapshots_->times());
+    w.put<std::int32_t>(res_.placed), w.put<std::int32_t>(res_.kept), w.put<std::int32_t>(res_.trials);
+    w.put<std::uint32_t>(static_cast<std::uint32_t>(res_.phases.size()));
+    for (const PhaseSummary& ph : res_.phases) {
+      w.putString(ph.name);
+      w.put(ph.simulatedTime), w.put(ph.wallSeconds), w.put(ph.steps), w.put<std::int32_t>(ph.grains), w.put(ph.porosity);
+      w.putString(ph.stop);
+    }
+    io::writeCheckpoint(control_.checkpoint, *sim_, "oedometer", w);
+    lastCheckpoint_ = Clock::now();
+  }
+
+  // One phase from its origin (or from where a restart left it); false when interrupted.
+  bool phase(const std::string& name, solver::StopCondition stop, double height) {
+    if (resuming_) {
+      stop.originStep = p_.originStep;
+      stop.originTime = p_.originTime;
+    } else {
+      p_.originStep = sim_->stepCount();
+      p_.originTime = sim_->time();
+      p_.phaseWallBefore = 0.0;
+    }
+    resuming_ = false;
+    const std::int64_t s0 = sim_->stepCount();
     const auto w0 = Clock::now();
     auto lastReport = Clock::now();
-    const solver::StopReason why = sim.run(stop, [&](const solver::Simulation& s) {
+    bool stopRequested = false;
+    const solver::StopReason why = sim_->run(stop, [&](const solver::Simulation& s) {
+      if (p_.phase == 2) record(s);
       if (seconds(lastReport) > 2.0) {
         lastReport = Clock::now();
         const double rate = static_cast<double>(s.stepCount() - s0) / seconds(w0);
-        const double left = stop.time > 0 ? (stop.time - (s.time() - t0)) / s.dt() / rate : 0.0;
-        log.line(name + fmt(": t = %.4f s, %.0f steps/s, unbalanced %.3g, ETA <= %.0f s", s.time() - t0, rate,
-                            s.measures().unbalanced, left));
+        const double left = stop.time > 0 ? (stop.time - (s.time() - p_.originTime)) / s.dt() / rate : 0.0;
+        log_.line(name + fmt(": t = %.4f s, %.0f steps/s, unbalanced %.3g, ETA <= %.0f s", s.time() - p_.originTime,
+                             rate, s.measures().unbalanced, left));
       }
-      return observer(s);
+      stopRequested = control_.interrupt && *control_.interrupt != 0;
+      if (!control_.checkpoint.empty() &&
+          (stopRequested || (control_.checkpointEvery > 0 && s.stepCount() % control_.checkpointEvery == 0) ||
+           (control_.checkpointMinutes > 0.0 && seconds(lastCheckpoint_) >= 60.0 * control_.checkpointMinutes)))
+        checkpoint(p_.phaseWallBefore + seconds(w0));
+      return !stopRequested;
     });
-    p.simulatedTime = sim.time() - t0;
-    p.steps = sim.stepCount() - s0;
-    p.wallSeconds = seconds(w0);
-    p.grains = sim.measures().grains;
-    p.porosity = porosity(sim, c.radius, height > 0 ? height : topOfGrains(sim));
-    p.stop = reasonName(why);
-    log.line(name + fmt(": %.4f s simulated in %.0f steps, %.1f s wall; porosity %.3f; ", p.simulatedTime,
-                        static_cast<double>(p.steps), p.wallSeconds, p.porosity) + p.stop);
-    res.phases.push_back(p);
-  };
-  auto none = [](const solver::Simulation&) { return true; };
-
-  // 2. Free fall under magnified gravity with reduced friction.
-  solver::StopCondition deposit;
-  deposit.time = c.depositionMaxTime;
-  deposit.unbalanced = c.unbalanced;
-  deposit.minSteps = static_cast<std::int64_t>(c.depositionMinTime / c.dt);
-  phase("deposition", deposit, 0.0, none);
-
-  // 3. Trim, plate with surcharge, normal gravity and friction, settle.
-  const int removed = sim.removeGrainsAbove(c.trimHeight);
-  res.kept = res.placed - removed;
-  log.line(fmt("trim: %.0f grains above %.3f m removed, %.0f kept", removed, c.trimHeight, res.kept));
-  const double top = topOfGrains(sim);
-  solver::WallSpec plate;
-  plate.wall = contact::Wall::plane(Vec3(0, 0, top), -Vec3::UnitZ(), 1);
-  plate.name = "plate";
-  plate.motion = solver::WallMotion::Force;
-  plate.mass = c.steelDensity * M_PI * c.radius * c.radius * c.plateThickness;
-  plate.force = solver::TimeFunction::constant(c.surcharge);
-  const int plateWall = sim.addWall(plate);
-  sim.setGravity(Vec3(0, 0, -c.gravity));
-  ballast.friction = c.ballastFriction;
-  sim.setMaterial(0, ballast);
-  auto plateZ = [&] { return sim.pipeline().wall(plateWall).point.z(); };
-  solver::StopCondition settle;
-  settle.time = c.settleMaxTime;
-  settle.unbalanced = c.unbalanced;
-  settle.minSteps = static_cast<std::int64_t>(c.settleMinTime / c.dt);
-  phase("settling", settle, -1.0, none);
-  res.phases.back().porosity = porosity(sim, c.radius, plateZ());
-
-  // 4. Load: half sine up to the peak and back over the loading time.
-  const double t0 = sim.time();
-  const double z0 = plateZ();
-  sim.wallSpec(plateWall).force = solver::TimeFunction::pulse(solver::TimeFunction::Kind::HalfSine, c.surcharge,
-                                                               c.peakForce - c.surcharge, t0, c.loadDuration);
-  snapshots.write(sim);
-  const auto every = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::llround(c.loadDuration / c.dt / c.recordPoints)));
-  std::vector<double> ts, fs, us, reaction;
-  bool peakShot = false;
-  solver::StopCondition load;
-  load.time = c.loadDuration + c.unloadTail;
-  phase("loading", load, -1.0, [&](const solver::Simulation& s) {
-    if ((s.stepCount() % every) == 0) {
-      ts.push_back(s.time() - t0);
-      fs.push_back(-s.wall(plateWall).appliedForce);  // the paper's sign: compression negative
-      us.push_back(plateZ() - z0);
-      reaction.push_back(s.wall(plateWall).contactForce.z());
-    }
-    if (!peakShot && s.time() - t0 >= 0.5 * c.loadDuration) {
-      peakShot = true;
-      snapshots.write(s);
-    }
-    if (c.snapshotEvery > 0 && s.stepCount() % c.snapshotEvery == 0) snapshots.write(s);
+    if (why == solver::StopReason::Observer) return false;
+    PhaseSummary ph;
+    ph.name = name;
+    ph.simulatedTime = sim_->time() - p_.originTime;
+    ph.steps = sim_->stepCount() - p_.originStep;
+    ph.wallSeconds = p_.phaseWallBefore + seconds(w0);
+    ph.grains = sim_->measures().grains;
+    ph.porosity = porosity(*sim_, c_.radius, height > 0 ? height : topOfGrains(*sim_));
+    ph.stop = reasonName(why);
+    log_.line(name + fmt(": %.4f s simulated in %.0f steps, %.1f s wall; porosity %.3f; ", ph.simulatedTime,
+                         static_cast<double>(ph.steps), ph.wallSeconds, ph.porosity) + ph.stop);
+    res_.phases.push_back(ph);
+    ++p_.phase;
     return true;
-  });
-  res.phases.back().porosity = porosity(sim, c.radius, plateZ());
-  snapshots.write(sim);
-
-  // Results.
-  res.peakDisplacement = 0.0;
-  for (double u : us) res.peakDisplacement = std::min(res.peakDisplacement, u);
-  res.residualDisplacement = us.empty() ? 0.0 : us.back();
-  {
-    // Least-squares slope of F against u on the unloading branch while |F| is above half the peak.
-    size_t peak = 0;
-    for (size_t i = 0; i < fs.size(); ++i)
-      if (fs[i] < fs[peak]) peak = i;
-    double su = 0, sf = 0, suu = 0, suf = 0;
-    int n = 0;
-    for (size_t i = peak; i < fs.size(); ++i) {
-      if (-fs[i] < 0.5 * c.peakForce) break;
-      su += us[i], sf += fs[i], suu += us[i] * us[i], suf += us[i] * fs[i], ++n;
-    }
-    const double den = n * suu - su * su;
-    res.unloadingStiffness = n >= 2 && den > 0 ? (n * suf - su * sf) / den : 0.0;
   }
-  res.steps = sim.stepCount();
-  res.wallSeconds = seconds(start);
 
-  const double area = M_PI * 0.15 * 0.15;  // the paper's sigma = -F / (pi 0.15^2)
-  io::writeFileAtomically(outDir + "/load_displacement.csv", [&](std::ostream& o) {
-    o << std::setprecision(10) << "t,F,u,plate_reaction\n";
-    for (size_t i = 0; i < ts.size(); ++i) o << ts[i] << ',' << fs[i] << ',' << us[i] << ',' << reaction[i] << '\n';
-  });
-  io::writeFileAtomically(outDir + "/stress_volume.csv", [&](std::ostream& o) {
-    o << std::setprecision(10) << "t,sigma,V_over_V0\n";
-    for (size_t i = 0; i < ts.size(); ++i) o << ts[i] << ',' << -fs[i] / area << ',' << (0.15 + us[i]) / 0.15 << '\n';
-  });
-  io::writeFileAtomically(outDir + "/summary.json", [&](std::ostream& o) {
-    o << std::setprecision(10) << "{\n  \"preset\": \"" << c.preset << "\",\n  \"seed\": " << c.seed
-      << ",\n  \"threads\": " << c.threads << ",\n  \"dt\": " << c.dt << ",\n  \"ballast_kn\": " << c.ballastKn
-      << ",\n  \"grains_placed\": " << res.placed << ",\n  \"placement_trials\": " << res.trials
-      << ",\n  \"grains_kept\": " << res.kept << ",\n  \"peak_displacement\": " << res.peakDisplacement
-      << ",\n  \"residual_displacement\": " << res.residualDisplacement
-      << ",\n  \"unloading_stiffness\": " << res.unloadingStiffness << ",\n  \"steps\": " << res.steps
-      << ",\n  \"wall_seconds\": " << res.wallSeconds << ",\n  \"phases\": [";
-    for (size_t i = 0; i < res.phases.size(); ++i) {
-      const PhaseSummary& p = res.phases[i];
-      o << (i ? "," : "") << "\n    {\"name\": \"" << p.name << "\", \"simulated_time\": " << p.simulatedTime
-        << ", \"steps\": " << p.steps << ", \"wall_seconds\": " << p.wallSeconds << ", \"grains\": " << p.grains
-        << ", \"porosity\": " << p.porosity << ", \"stop\": \"" << p.stop << "\"}";
+  void record(const solver::Simulation& s) {
+    const double t = s.time() - p_.loadStart;
+    if ((s.stepCount() % p_.every) == 0) {
+      p_.ts.push_back(t);
+      p_.fs.push_back(-s.wall(p_.plateWall).appliedForce);  // the paper's sign: compression negative
+      p_.us.push_back(plateZ() - p_.plateStart);
+      p_.reaction.push_back(s.wall(p_.plateWall).contactForce.z());
     }
-    o << "\n  ]\n}\n";
-  });
-  log.line(fmt("done: peak u %.4g m, residual u %.4g m, unloading stiffness %.4g N/m, %.0f steps, %.1f s wall",
-               res.peakDisplacement, res.residualDisplacement, res.unloadingStiffness, static_cast<double>(res.steps),
-               res.wallSeconds));
-  return res;
+    if (!p_.peakShot && t >= 0.5 * c_.loadDuration) {
+      p_.peakShot = true;
+      snapshots_->write(s);
+    }
+    if (c_.snapshotEvery > 0 && s.stepCount() % c_.snapshotEvery == 0) snapshots_->write(s);
+  }
+
+  OedometerConfig c_;
+  std::string out_;
+  OedometerControl control_;
+  Log log_;
+  std::unique_ptr<io::SnapshotSeries> snapshots_;
+  std::unique_ptr<solver::Simulation> sim_;
+  OedometerResult res_;
+  Progress p_;
+  bool resuming_ = false, restarted_ = false;
+  Clock::time_point started_ = Clock::now(), lastCheckpoint_ = Clock::now();
+};
+
+}  // namespace
+
+OedometerResult runOedometer(const OedometerConfig& c, const std::string& outDir, std::FILE* progress,
+                             const OedometerControl& control) {
+  Experiment e(c, outDir, progress, control, false);
+  e.start();
+  if (!e.run()) return e.interrupted();
+  return e.finish();
+}
+
+OedometerResult resumeOedometer(const std::string& checkpoint, const std::string& outDir, int threads,
+                                std::FILE* progress, const OedometerControl& control) {
+  io::Checkpoint ck = io::readCheckpoint(checkpoint);
+  if (ck.runner != "oedometer")
+    throw io::InputError(checkpoint, 0, "written by 'ballast " + ck.runner + "', not by 'ballast oedometer'; continue it with 'ballast " +
+                                            ck.runner + " --restart'");
+  io::BinaryReader r = ck.payloadReader();
+  OedometerConfig c;
+  loadConfigText(c, r.getString("config"), checkpoint + " (config)");
+  const std::string originalOut = r.getString("output folder");
+  if (threads > 0) c.threads = threads;
+  const std::string out = outDir.empty() ? originalOut : outDir;
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (ec) throw io::OutputError("cannot create " + out + ": " + ec.message());
+  Experiment e(c, out, progress, control, true);
+  e.resume(io::restoreSimulation(ck, c.threads), r);
+  e.markRestarted();
+  if (!e.run()) return e.interrupted();
+  return e.finish();
 }
 
 }  // namespace ballast::apps

@@ -7,6 +7,7 @@
 #include "ballast/shapegen/generator.hpp"
 #include "ballast/solver/simulation.hpp"
 
+#include <csignal>
 #include <cstdint>
 #include <cstdio>
 #include <string>
@@ -21,7 +22,7 @@ struct OedometerConfig {
   // Grains (shapegen; the paper: 30-45 mm per axis) and their placement.
   shapegen::GeneratorParams shapes;
   int grains = 400;             // placed grains wanted (the paper: "about 400 were placed")
-  int placementTrials = 20000;  // trial positions before giving up
+  int placementTrials = 200000; // trial positions before giving up (~400 fit in ~60 000)
   // Container: steel cylinder of diameter 300 mm, filled to a magnified depth of 1 m.
   double radius = 0.15;
   double fillHeight = 1.0;
@@ -63,7 +64,11 @@ void applyPreset(OedometerConfig& c, const std::string& preset);
 
 // Reads a TOML config over `c` (keys in docs/oedometer.md); unknown keys, wrong types and impossible
 // values are io::InputError naming the file, line and key.
+// A `preset` key is applied first, so other keys override it whatever their order.
 void loadConfig(OedometerConfig& c, const std::string& path);
+void loadConfigText(OedometerConfig& c, const std::string& text, const std::string& name);
+// The whole config as TOML that loadConfigText reads back to the same values (doubles to the bit).
+std::string configToml(const OedometerConfig& c);
 // Checks every field; throws io::InputError(file "config", 0, "field: why") for impossible values.
 void validate(const OedometerConfig& c, const std::string& file);
 
@@ -94,12 +99,29 @@ struct OedometerResult {
   double residualDisplacement = 0.0;  // m (u at the end)
   double unloadingStiffness = 0.0;    // N/m: slope of F against u on the upper half of the unloading branch
   std::int64_t steps = 0;
-  double wallSeconds = 0.0;
+  double wallSeconds = 0.0;           // of the whole run, including the time before a restart
+  bool interrupted = false;           // stopped by OedometerControl::interrupt after a checkpoint
+};
+
+// Checkpoints (io/checkpoint.hpp, runner "oedometer") and the flag that stops a run early.
+struct OedometerControl {
+  std::string checkpoint;            // file; "" writes none
+  std::int64_t checkpointEvery = 0;  // > 0: every this many steps
+  double checkpointMinutes = 0.0;    // > 0: every this many minutes of wall time
+  const volatile std::sig_atomic_t* interrupt = nullptr;  // non-zero: checkpoint after this step and stop
 };
 
 // Runs the experiment, writing into `outDir` (which must exist): load_displacement.csv,
 // stress_volume.csv, summary.json, oedometer.log and snapshots (start of loading, maximum load, after
-// unloading). Progress lines go to `progress` when given.
-OedometerResult runOedometer(const OedometerConfig& c, const std::string& outDir, std::FILE* progress);
+// unloading). Progress lines go to `progress` when given. An interrupted run returns with
+// `interrupted` set after writing the checkpoint; the CSVs and summary are written when a run ends.
+OedometerResult runOedometer(const OedometerConfig& c, const std::string& outDir, std::FILE* progress,
+                             const OedometerControl& control = {});
+
+// Continues a run from a checkpoint written by runOedometer, with the same bits as a run that was not
+// interrupted; its config and run folder come from the checkpoint (`outDir` non-empty overrides the
+// folder, `threads` > 0 the thread count). InputError for a foreign, broken or other-version file.
+OedometerResult resumeOedometer(const std::string& checkpoint, const std::string& outDir, int threads,
+                                std::FILE* progress, const OedometerControl& control = {});
 
 }  // namespace ballast::apps

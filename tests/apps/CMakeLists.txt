@@ -23,3 +23,11 @@ add_test(NAME apps_shapes_cli
 add_test(NAME apps_run_cli
          COMMAND ${CMAKE_COMMAND} -DBALLAST=$<TARGET_FILE:ballast> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/run_cli
                  -DEXAMPLES=${PROJECT_SOURCE_DIR}/examples -P ${CMAKE_CURRENT_SOURCE_DIR}/test_run_cli.cmake)
+
+# Interrupt by a real SIGTERM and `--restart`: the same bytes as an uninterrupted run.
+add_executable(apps_restart_tests test_restart_cli.cpp)
+target_link_libraries(apps_restart_tests PRIVATE GTest::gtest_main ballast_warnings)
+target_compile_definitions(apps_restart_tests PRIVATE BALLAST_EXE="$<TARGET_FILE:ballast>"
+                           BALLAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(apps_restart_tests ballast)
+gtest_discover_tests(apps_restart_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,159 @@
+// Interrupt and restart as a user would: a real SIGTERM to a running `ballast run` / `ballast
+// oedometer`, exit code 128 + 15 and a checkpoint, then `--restart` ends with exactly the bytes of a
+// run that was never interrupted. Broken or foreign checkpoints are refused with exit code 2.
+#include "run_command.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+namespace {
+
+namespace fs = std::filesystem;
+using ballast::test::readFile;
+using ballast::test::runBallast;
+using ballast::test::spawnBallast;
+using ballast::test::waitExit;
+using ballast::test::waitForFile;
+
+std::string work(const std::string& name) {
+  const std::string dir = ::testing::TempDir() + "/restart-cli/" + name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// The shipped YADE packing with a plate pressed by a haversine: ~1300 steps of grain, wall and shear
+// contacts.
+std::string writeScene(const std::string& dir) {
+  std::string scene = readFile(BALLAST_SOURCE_DIR "/examples/yade-packing.toml");
+  scene = std::regex_replace(scene, std::regex("\"\\.\\./data/"), "\"" BALLAST_SOURCE_DIR "/data/");
+  scene = std::regex_replace(scene, std::regex("steps = 1500"), "steps = 400");
+  scene = std::regex_replace(scene, std::regex("time = 0\\.03\n"), "time = 0.004\n");
+  scene = std::regex_replace(scene, std::regex("start = 0\\.007, duration = 0\\.02"), "start = 0.001, duration = 0.003");
+  const std::string path = dir + "/scene.toml";
+  std::ofstream(path) << scene;
+  return path;
+}
+
+// Sends SIGTERM once `trigger` exists; returns the exit code and the log.
+std::pair<int, std::string> interruptWhen(const std::vector<std::string>& args, const std::string& trigger,
+                                          const std::string& log) {
+  const pid_t pid = spawnBallast(args, log);
+  const bool started = waitForFile(trigger, pid, 120.0);
+  if (started) kill(pid, SIGTERM);
+  const int code = started ? waitExit(pid) : -2000;
+  return {code, readFile(log)};
+}
+
+TEST(RestartCli, RunInterruptedBySigtermEndsWithTheSameBits) {
+  const std::string dir = work("run");
+  const std::string scene = writeScene(dir);
+  auto ref = runBallast("run " + scene + " --out " + dir + "/ref --threads 1");
+  ASSERT_EQ(ref.code, 0) << ref.out;
+
+  const std::string out = dir + "/cut";
+  auto [code, log] = interruptWhen({"run", scene, "--out", out, "--threads", "2", "--checkpoint-every", "100"},
+                                   out + "/restart.ckpt", dir + "/cut.log");
+  ASSERT_EQ(code, 128 + SIGTERM) << log;
+  EXPECT_NE(log.find("interrupted by SIGTERM at step"), std::string::npos) << log;
+  EXPECT_NE(log.find("continue with: ballast run --restart " + out + "/restart.ckpt"), std::string::npos) << log;
+  // What was written stays valid: the history so far is a prefix of the full one, ending with a full line.
+  const std::string partial = readFile(out + "/history.csv");
+  const std::string full = readFile(dir + "/ref/history.csv");
+  ASSERT_FALSE(partial.empty());
+  EXPECT_LT(partial.size(), full.size());
+  EXPECT_EQ(full.rfind(partial, 0), 0u);
+  EXPECT_FALSE(fs::exists(out + "/final.txt"));
+
+  auto again = runBallast("run --restart " + out + "/restart.ckpt --threads 1");
+  ASSERT_EQ(again.code, 0) << again.out;
+  EXPECT_NE(again.out.find("resumed at step"), std::string::npos) << again.out;
+  EXPECT_EQ(readFile(out + "/history.csv"), full);
+  EXPECT_EQ(readFile(out + "/final.txt"), readFile(dir + "/ref/final.txt"));
+}
+
+TEST(RestartCli, OedometerInterruptedThreeTimesEndsWithTheSameBits) {
+  const std::string dir = work("oedometer");
+  const std::string cfg = dir + "/mini.toml";
+  std::ofstream(cfg) << "grains = 12\nfill_height = 0.25\ntrim_height = 0.1\n"
+                        "deposition_min_time = 0.005\ndeposition_max_time = 0.01\n"
+                        "settle_min_time = 0.001\nsettle_max_time = 0.002\n"
+                        "load_duration = 0.02\nrecord_points = 200\npeak_force = 2000.0\n";
+  auto ref = runBallast("oedometer --config " + cfg + " --out " + dir + "/ref --seed 5");
+  ASSERT_EQ(ref.code, 0) << ref.out;
+
+  // Interrupted at the first periodic checkpoint of each process (every 1000 steps: in deposition, then
+  // later phases), restarted from the last checkpoint each time.
+  const std::string out = dir + "/cut";
+  auto [code, log] = interruptWhen({"oedometer", "--config", cfg, "--out", out, "--seed", "5", "--checkpoint-every", "1000"},
+                                   out + "/restart.ckpt", dir + "/cut0.log");
+  ASSERT_EQ(code, 128 + SIGTERM) << log;
+  EXPECT_NE(log.find("continue with: ballast oedometer --restart " + out + "/restart.ckpt"), std::string::npos) << log;
+  std::string from = out + "/restart.ckpt";
+  for (int k = 1; k <= 2; ++k) {
+    const std::string next = out + "/restart" + std::to_string(k) + ".ckpt";
+    auto [c, l] = interruptWhen({"oedometer", "--restart", from, "--checkpoint", next, "--checkpoint-every", "1000",
+                                 "--threads", "2"},
+                                next, dir + "/cut" + std::to_string(k) + ".log");
+    ASSERT_EQ(c, 128 + SIGTERM) << l;
+    EXPECT_NE(l.find("resumed at step"), std::string::npos) << l;
+    from = next;
+  }
+  auto last = runBallast("oedometer --restart " + from);
+  ASSERT_EQ(last.code, 0) << last.out;
+  for (const char* f : {"load_displacement.csv", "stress_volume.csv", "oedometer_grains.pvd",
+                        "oedometer_grains_000001.vtu", "oedometer_contacts_000002.vtu", "oedometer_walls_000002.vtu"})
+    EXPECT_EQ(readFile(out + "/" + f), readFile(dir + "/ref/" + f)) << f;
+  // The summary agrees but for the wall times, the thread count and the restart flag.
+  auto strip = [](std::string s) {
+    s = std::regex_replace(s, std::regex("\"wall_seconds\": [-0-9.e+]+"), "");
+    s = std::regex_replace(s, std::regex("\"threads\": [0-9]+"), "");
+    return std::regex_replace(s, std::regex("\"restarted\": (true|false)"), "");
+  };
+  const std::string summary = readFile(out + "/summary.json");
+  EXPECT_NE(summary.find("\"restarted\": true"), std::string::npos);
+  EXPECT_EQ(strip(summary), strip(readFile(dir + "/ref/summary.json")));
+  // The log tells the whole story across the restarts.
+  const std::string fullLog = readFile(out + "/oedometer.log");
+  EXPECT_NE(fullLog.find("placement: 12 grains"), std::string::npos);
+  EXPECT_NE(fullLog.find("interrupted at step"), std::string::npos);
+  EXPECT_NE(fullLog.find("done: peak u"), std::string::npos);
+}
+
+TEST(RestartCli, BrokenOrForeignCheckpointsAreRefused) {
+  const std::string dir = work("broken");
+  std::ofstream(dir + "/junk.ckpt") << "not a checkpoint at all";
+  auto r = runBallast("run --restart " + dir + "/junk.ckpt");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find(dir + "/junk.ckpt: not a BALLAST-CHECKPOINT file"), std::string::npos) << r.out;
+  r = runBallast("oedometer --restart " + dir + "/junk.ckpt");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("not a BALLAST-CHECKPOINT file"), std::string::npos) << r.out;
+  r = runBallast("run --restart " + dir + "/missing.ckpt");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("missing.ckpt: cannot open"), std::string::npos) << r.out;
+  r = runBallast("run");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("give either a scene file or --restart CHECKPOINT"), std::string::npos) << r.out;
+
+  // A checkpoint of `ballast run` is not one of `ballast oedometer`, and the other way round.
+  ASSERT_EQ(runBallast("run " BALLAST_SOURCE_DIR "/examples/cube-bounce.toml --out " + dir + "/a --checkpoint-every 10").code, 0);
+  r = runBallast("oedometer --restart " + dir + "/a/restart.ckpt");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("written by 'ballast run', not by 'ballast oedometer'"), std::string::npos) << r.out;
+  // The parameters of a restarted run are its own.
+  r = runBallast("oedometer --restart " + dir + "/a/restart.ckpt --seed 3");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("--seed: the parameters of a restarted run come from its checkpoint"), std::string::npos) << r.out;
+  // A truncated checkpoint.
+  std::string bytes = readFile(dir + "/a/restart.ckpt");
+  std::ofstream(dir + "/cut.ckpt", std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  r = runBallast("run --restart " + dir + "/cut.ckpt");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("cut.ckpt: truncated"), std::string::npos) << r.out;
+}
+
+}  // namespace
