@@ -375,8 +375,13 @@ class Experiment {
       ph.steps = r.get<std::int64_t>("phase"), ph.grains = r.get<std::int32_t>("phase");
       ph.porosity = r.get<double>("phase");
       ph.stop = r.getString("phase stop");
+      for (double* t : {&ph.times.detect, &ph.times.histories, &ph.times.forces, &ph.times.accumulate, &ph.times.integrate})
+        *t = r.get<double>("phase stage times");
       res_.phases.push_back(ph);
     }
+    for (double* t : {&phaseTimesBefore_.detect, &phaseTimesBefore_.histories, &phaseTimesBefore_.forces,
+                      &phaseTimesBefore_.accumulate, &phaseTimesBefore_.integrate})
+      *t = r.get<double>("phase stage times");
     if (!r.atEnd()) r.fail("end", "unexpected bytes after the runner state");
     snapshots_->resume(p_.snapshotTimes);
     resuming_ = true;
@@ -478,7 +483,9 @@ class Experiment {
         const PhaseSummary& ph = res_.phases[i];
         o << (i ? "," : "") << "\n    {\"name\": \"" << ph.name << "\", \"simulated_time\": " << ph.simulatedTime
           << ", \"steps\": " << ph.steps << ", \"wall_seconds\": " << ph.wallSeconds << ", \"grains\": " << ph.grains
-          << ", \"porosity\": " << ph.porosity << ", \"stop\": \"" << ph.stop << "\"}";
+          << ", \"porosity\": " << ph.porosity << ", \"stop\": \"" << ph.stop << "\",\n     \"stage_seconds\": {\"detect\": "
+          << ph.times.detect << ", \"histories\": " << ph.times.histories << ", \"forces\": " << ph.times.forces
+          << ", \"accumulate\": " << ph.times.accumulate << ", \"integrate\": " << ph.times.integrate << "}}";
       }
       o << "\n  ]\n}\n";
     });
@@ -508,7 +515,7 @@ class Experiment {
   }
   double plateZ() const { return sim_->pipeline().wall(p_.plateWall).point.z(); }
 
-  void checkpoint(double phaseWall) {
+  void checkpoint(double phaseWall, const solver::StageTimes& phaseTimes) {
     io::BinaryWriter w;
     w.putString(configToml(c_));
     w.putString(out_);
@@ -530,9 +537,20 @@ class Experiment {
       w.putString(ph.name);
       w.put(ph.simulatedTime), w.put(ph.wallSeconds), w.put(ph.steps), w.put<std::int32_t>(ph.grains), w.put(ph.porosity);
       w.putString(ph.stop);
+      for (double t : {ph.times.detect, ph.times.histories, ph.times.forces, ph.times.accumulate, ph.times.integrate}) w.put(t);
     }
+    w.put(phaseTimes.detect), w.put(phaseTimes.histories), w.put(phaseTimes.forces);
+    w.put(phaseTimes.accumulate), w.put(phaseTimes.integrate);
     io::writeCheckpoint(control_.checkpoint, *sim_, "oedometer", w);
     lastCheckpoint_ = Clock::now();
+  }
+
+  // Stage times of the phase under way: before a restart plus this process's since `t0`.
+  solver::StageTimes since(const solver::StageTimes& t0) const {
+    const solver::StageTimes& t1 = sim_->totalTimes();
+    const solver::StageTimes& tb = phaseTimesBefore_;
+    return {tb.detect + t1.detect - t0.detect, tb.histories + t1.histories - t0.histories, tb.forces + t1.forces - t0.forces,
+            tb.accumulate + t1.accumulate - t0.accumulate, tb.integrate + t1.integrate - t0.integrate};
   }
 
   // One phase from its origin (or from where a restart left it); false when interrupted.
@@ -544,8 +562,10 @@ class Experiment {
       p_.originStep = sim_->stepCount();
       p_.originTime = sim_->time();
       p_.phaseWallBefore = 0.0;
+      phaseTimesBefore_ = {};
     }
     resuming_ = false;
+    const solver::StageTimes times0 = sim_->totalTimes();
     const std::int64_t s0 = sim_->stepCount();
     const auto w0 = Clock::now();
     auto lastReport = Clock::now();
@@ -563,7 +583,7 @@ class Experiment {
       if (!control_.checkpoint.empty() &&
           (stopRequested || (control_.checkpointEvery > 0 && s.stepCount() % control_.checkpointEvery == 0) ||
            (control_.checkpointMinutes > 0.0 && seconds(lastCheckpoint_) >= 60.0 * control_.checkpointMinutes)))
-        checkpoint(p_.phaseWallBefore + seconds(w0));
+        checkpoint(p_.phaseWallBefore + seconds(w0), since(times0));
       return !stopRequested;
     });
     if (why == solver::StopReason::Observer) return false;
@@ -575,8 +595,15 @@ class Experiment {
     ph.grains = sim_->measures().grains;
     ph.porosity = porosity(*sim_, c_.radius, height > 0 ? height : topOfGrains(*sim_));
     ph.stop = reasonName(why);
+    ph.times = since(times0);
     log_.line(name + fmt(": %.4f s simulated in %.0f steps, %.1f s wall; porosity %.3f; ", ph.simulatedTime,
                          static_cast<double>(ph.steps), ph.wallSeconds, ph.porosity) + ph.stop);
+    const double ms = ph.steps > 0 ? 1e3 / static_cast<double>(ph.steps) : 0.0;
+    log_.line(name + fmt(": %.3f ms/step: contact detection %.3f, histories %.3f, forces %.3f, accumulate %.3f",
+                         ms * ph.wallSeconds, ms * ph.times.detect, ms * ph.times.histories, ms * ph.times.forces,
+                         ms * ph.times.accumulate) +
+              fmt(", integrate %.3f, recording and output %.3f", ms * ph.times.integrate,
+                  ms * (ph.wallSeconds - ph.times.total())));
     res_.phases.push_back(ph);
     ++p_.phase;
     return true;
@@ -606,6 +633,7 @@ class Experiment {
   OedometerResult res_;
   Progress p_;
   bool resuming_ = false, restarted_ = false;
+  solver::StageTimes phaseTimesBefore_;  // of the phase under way, before a restart
   Clock::time_point started_ = Clock::now(), lastCheckpoint_ = Clock::now();
 };
 

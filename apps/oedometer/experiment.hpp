@@ -90,6 +90,7 @@ struct PhaseSummary {
   int grains = 0;
   double porosity = 0.0;  // of the grains below the plate / the top grain, inside the cylinder
   std::string stop;
+  solver::StageTimes times;  // wall seconds per stage of the step (the rest of wallSeconds: recording, output)
 };
 
 struct OedometerResult {

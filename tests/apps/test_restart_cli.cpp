@@ -111,6 +111,7 @@ TEST(RestartCli, OedometerInterruptedThreeTimesEndsWithTheSameBits) {
   auto strip = [](std::string s) {
     s = std::regex_replace(s, std::regex("\"wall_seconds\": [-0-9.e+]+"), "");
     s = std::regex_replace(s, std::regex("\"threads\": [0-9]+"), "");
+    s = std::regex_replace(s, std::regex("\"stage_seconds\": \\{[^}]*\\}"), "");
     return std::regex_replace(s, std::regex("\"restarted\": (true|false)"), "");
   };
   const std::string summary = readFile(out + "/summary.json");
