@@ -1,6 +1,17 @@
 # The `ballast` executable: one subcommand per file.
 find_package(CLI11 REQUIRED)
 find_package(tomlplusplus REQUIRED)
+find_package(ZLIB REQUIRED)
+
+# PNG encoder and chart renderer; a library of its own so tests/apps can link it.
+add_library(ballast_plot STATIC
+  plot/png.cpp
+  plot/font.cpp
+  plot/plot.cpp
+)
+target_include_directories(ballast_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ballast_plot PUBLIC ballast::io PRIVATE ZLIB::ZLIB ballast_warnings)
+
 add_executable(ballast
   main.cpp
   cmd_intersect.cpp

@@ -9,7 +9,7 @@ packages=(
   libboost-graph-dev
   libvtk9-dev
   googletest libgtest-dev libgmock-dev libbenchmark-dev
-  libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
+  libcli11-dev libtomlplusplus-dev nlohmann-json3-dev zlib1g-dev
 )
 
 missing=()
