@@ -10,5 +10,6 @@ void addIntersectCommand(CLI::App& app, int& exitCode);
 void addShapesCommand(CLI::App& app, int& exitCode);
 void addRunCommand(CLI::App& app, int& exitCode);
 void addOedometerCommand(CLI::App& app, int& exitCode);
+void addPlotCommand(CLI::App& app, int& exitCode);
 
 }  // namespace ballast::apps

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   ballast::apps::addShapesCommand(app, exitCode);
   ballast::apps::addRunCommand(app, exitCode);
   ballast::apps::addOedometerCommand(app, exitCode);
+  ballast::apps::addPlotCommand(app, exitCode);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -24,8 +24,15 @@ add_test(NAME apps_run_cli
          COMMAND ${CMAKE_COMMAND} -DBALLAST=$<TARGET_FILE:ballast> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/run_cli
                  -DEXAMPLES=${PROJECT_SOURCE_DIR}/examples -P ${CMAKE_CURRENT_SOURCE_DIR}/test_run_cli.cmake)
 
-# apps/plot: PNG encoder (read back by tests/apps/png_decode.hpp), ticks, font, lines, charts.
+# apps/plot: PNG encoder (read back by tests/apps/png_decode.hpp), ticks, font, lines, charts, run reader.
 find_package(ZLIB REQUIRED)
 add_executable(apps_plot_tests test_plot.cpp)
 target_link_libraries(apps_plot_tests PRIVATE ballast_plot ZLIB::ZLIB GTest::gtest_main ballast_warnings)
 gtest_discover_tests(apps_plot_tests DISCOVERY_TIMEOUT 60)
+
+# `ballast plot`: both figures of synthetic run folders; exit code 2 naming file and line, nothing written.
+add_executable(apps_plot_cli_tests test_plot_cli.cpp)
+target_link_libraries(apps_plot_cli_tests PRIVATE ZLIB::ZLIB GTest::gtest_main ballast_warnings)
+target_compile_definitions(apps_plot_cli_tests PRIVATE BALLAST_EXE="$<TARGET_FILE:ballast>")
+add_dependencies(apps_plot_cli_tests ballast)
+gtest_discover_tests(apps_plot_cli_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,123 @@
+// `ballast plot` as a user runs it: the two figures of synthetic run folders, and bad input refused with
+// exit code 2, a message naming the file and line, and nothing written.
+#include "png_decode.hpp"
+#include "run_command.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+using ballast::test::decodePng;
+using ballast::test::readFile;
+using ballast::test::runBallast;
+
+std::string freshDir(const std::string& name) {
+  const std::string d = ::testing::TempDir() + "/plot-cli-" + name;
+  fs::remove_all(d);
+  return d;
+}
+
+// A run folder as `ballast oedometer` writes it: a half-sine load to 1.5 MN, a settlement that stiffens
+// with the load and recovers in part on unloading.
+void writeRun(const std::string& dir, const std::string& preset, int seed, double peakSettlement) {
+  fs::create_directories(dir);
+  const double kn = preset == "medium" ? 1.5e12 : preset == "stiff" ? 1.5e13 : 1.5e11;  // the presets' own
+  std::ofstream(dir + "/summary.json") << "{\n  \"preset\": \"" << preset << "\",\n  \"seed\": " << seed
+                                       << ",\n  \"threads\": 1,\n  \"ballast_kn\": " << kn << "\n}\n";
+  std::ofstream ld(dir + "/load_displacement.csv"), sv(dir + "/stress_volume.csv");
+  ld << "t,F,u,plate_reaction\n";
+  sv << "t,sigma,V_over_V0\n";
+  const int n = 200;
+  for (int i = 0; i < n; ++i) {
+    const double t = 0.5 * i / (n - 1);
+    const double f = (250 + (1.5e6 - 250) * std::sin(M_PI * t / 0.5)) / 1.5e6;  // load over its peak
+    const double s = t <= 0.25 ? peakSettlement * std::pow(f, 0.6) : peakSettlement * (0.7 + 0.3 * std::pow(f, 1.5));
+    const double u = -s, force = -1.5e6 * f;
+    ld << t << ',' << force << ',' << u << ',' << -force << '\n';
+    sv << t << ',' << -force / (M_PI * 0.15 * 0.15) << ',' << (0.15 + u) / 0.15 << '\n';
+  }
+}
+
+std::vector<std::string> filesIn(const std::string& dir) {
+  std::vector<std::string> names;
+  if (fs::exists(dir))
+    for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  return names;
+}
+
+}  // namespace
+
+TEST(PlotCli, OverlaysRunsIntoBothFigures) {
+  const std::string base = freshDir("ok");
+  writeRun(base + "/soft1", "soft", 1, 0.012);
+  writeRun(base + "/soft2", "soft", 2, 0.013);
+  writeRun(base + "/stiff1", "stiff", 1, 0.004);
+  const std::string out = base + "/figs";
+  const auto r = runBallast("plot " + base + "/soft1 " + base + "/soft2 " + base + "/stiff1 --out " + out);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(r.out, out + "/fig4_load_displacement.png\n" + out + "/fig5_stress_volume.png\n");
+  for (const char* name : {"fig4_load_displacement.png", "fig5_stress_volume.png"}) {
+    const auto png = decodePng(readFile(out + "/" + name));
+    EXPECT_EQ(png.error, "") << name;
+    EXPECT_EQ(png.width, 800u);
+    EXPECT_EQ(png.height, 600u);
+  }
+  EXPECT_EQ(filesIn(out).size(), 2u) << "temporary files left behind";
+}
+
+TEST(PlotCli, MalformedCsvExitsTwoNamingFileAndLineAndWritesNothing) {
+  const std::string base = freshDir("bad-csv");
+  writeRun(base + "/a", "soft", 1, 0.01);
+  writeRun(base + "/b", "medium", 1, 0.008);
+  std::ofstream(base + "/b/load_displacement.csv") << "t,F,u,plate_reaction\n0,-250,0,250\n0.001,-300,-1e-6,300\n"
+                                                      "0.002,-400,x7,400\n";
+  const std::string out = base + "/figs";
+  const auto r = runBallast("plot " + base + "/a " + base + "/b --out " + out);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find(base + "/b/load_displacement.csv:4: column u: 'x7' is not a finite number"), std::string::npos)
+      << r.out;
+  EXPECT_TRUE(filesIn(out).empty()) << "something was written for bad input";
+
+  // Into an existing folder with figures from before: they stay as they were.
+  fs::create_directories(out);
+  std::ofstream(out + "/fig4_load_displacement.png") << "old";
+  EXPECT_EQ(runBallast("plot " + base + "/b --out " + out).code, 2);
+  EXPECT_EQ(readFile(out + "/fig4_load_displacement.png"), "old");
+  EXPECT_EQ(filesIn(out).size(), 1u);
+}
+
+TEST(PlotCli, MissingFolderFileOrFieldExitsTwo) {
+  const std::string base = freshDir("missing");
+  auto r = runBallast("plot " + base + "/nothing --out " + base + "/figs");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find(base + "/nothing: no such run folder"), std::string::npos) << r.out;
+
+  writeRun(base + "/a", "soft", 1, 0.01);
+  fs::remove(base + "/a/stress_volume.csv");
+  r = runBallast("plot " + base + "/a --out " + base + "/figs");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find(base + "/a/stress_volume.csv: missing"), std::string::npos) << r.out;
+
+  writeRun(base + "/a", "soft", 1, 0.01);
+  std::ofstream(base + "/a/summary.json") << "{\n  \"seed\": 1\n}\n";
+  r = runBallast("plot " + base + "/a --out " + base + "/figs");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find(base + "/a/summary.json: missing field \"preset\""), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(base + "/figs"));
+
+  EXPECT_EQ(runBallast("plot").code, 2);  // no run folder at all: a usage error
+}
+
+TEST(PlotCli, UnwritableOutputExitsTwo) {
+  const std::string base = freshDir("unwritable");
+  writeRun(base + "/a", "soft", 1, 0.01);
+  std::ofstream(base + "/file") << "not a folder";
+  const auto r = runBallast("plot " + base + "/a --out " + base + "/file");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("cannot create " + base + "/file"), std::string::npos) << r.out;
+}
