@@ -238,6 +238,25 @@ double distanceToSegment(double px, double py, const Point& a, const Point& b) {
 
 bool finite(const Point& p) { return std::isfinite(p.x) && std::isfinite(p.y); }
 
+// Cuts the segment ab to the box [x0, x1] x [y0, y1] (Liang-Barsky); false when it misses the box. Keeps the
+// distance computations below in the range of the image however far off the data lie.
+bool clipSegment(Point& a, Point& b, double x0, double y0, double x1, double y1) {
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  double t0 = 0.0, t1 = 1.0;
+  auto edge = [&](double p, double q) {  // the part with p t <= q
+    if (p == 0.0) return q >= 0.0;
+    const double r = q / p;
+    if (p < 0.0) t0 = std::max(t0, r);
+    else t1 = std::min(t1, r);
+    return t0 <= t1;
+  };
+  if (!(edge(-dx, a.x - x0) && edge(dx, x1 - a.x) && edge(-dy, a.y - y0) && edge(dy, y1 - a.y))) return false;
+  const Point a0 = a;
+  a = {a0.x + t0 * dx, a0.y + t0 * dy};
+  b = {a0.x + t1 * dx, a0.y + t1 * dy};
+  return true;
+}
+
 }  // namespace
 
 void drawPolyline(Image& image, const std::vector<Point>& points, Rgb colour, double width, Rect clip) {
@@ -249,8 +268,9 @@ void drawPolyline(Image& image, const std::vector<Point>& points, Rgb colour, do
   // The largest coverage of any segment per pixel, blended once: joints and dense points do not darken.
   std::vector<float> mask(static_cast<size_t>(w) * static_cast<size_t>(h), 0.0f);
   int dx0 = clip.x1, dy0 = clip.y1, dx1 = clip.x0, dy1 = clip.y0;  // touched region
-  auto segment = [&](const Point& a, const Point& b) {
+  auto segment = [&](Point a, Point b) {
     const double reach = hw + 1.0;
+    if (!clipSegment(a, b, clip.x0 - reach, clip.y0 - reach, clip.x1 + reach, clip.y1 + reach)) return;
     auto lo = [](double v, int floorTo, int ceilTo) {
       return static_cast<int>(std::floor(std::clamp(v, floorTo - 1.0, ceilTo + 1.0)));
     };
@@ -403,7 +423,7 @@ Layout layoutChart(const Chart& c) {
         }
         // Samples every 4 px along the segment from the previous point, so long segments count too.
         const double len = finite(prev) ? std::hypot(q.x - prev.x, q.y - prev.y) : 0.0;
-        const int n = std::min(2000, 1 + static_cast<int>(len / 4.0));
+        const int n = 1 + static_cast<int>(std::min(2000.0, len / 4.0));
         for (int k = 0; k < n; ++k) {
           const double t = finite(prev) ? (k + 1.0) / n : 1.0;
           const double sx = finite(prev) ? prev.x + t * (q.x - prev.x) : q.x;

@@ -247,6 +247,13 @@ TEST(Lines, WidthCoverageClippingAndBreaks) {
   const Rgb edge = diag.at(51, 50);  // centre 0.71 px from the line: partly covered
   EXPECT_NE(edge, c);
   EXPECT_NE(edge, kWhite);
+  // Ends far outside the image: cut to the clip box first, the visible part the same.
+  Image far(120, 120);
+  drawPolyline(far, {{-1e7, -1e7}, {1e7, 1e7}}, c, 1.0, {0, 0, 120, 120});
+  EXPECT_EQ(far.at(50, 50), c);
+  EXPECT_EQ(far.at(51, 50), edge);
+  EXPECT_EQ(far.at(52, 50), kWhite);
+  EXPECT_EQ(far.at(119, 119), c);
 
   // A dense polyline along the same line looks like the two-point line: joints do not darken it.
   Image dense(120, 120);
