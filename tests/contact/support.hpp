@@ -1,6 +1,8 @@
 // Shapes and scenes for the contact tests.
 #pragma once
 
+#include "../common/grains.hpp"
+
 #include "ballast/geom/polyhedron.hpp"
 
 #include <cmath>
@@ -21,23 +23,9 @@ inline ConvexPolyhedron box(const Vec3& lo, const Vec3& hi) {
   return geom::convexHull(pts);
 }
 
-inline Quat randomRotation(std::mt19937_64& rng) {
-  std::normal_distribution<double> g;
-  return Quat(g(rng), g(rng), g(rng), g(rng)).normalized();
-}
+using ballast::test::randomRotation;
 
-// Paper-sized grain: hull of random points on an ellipsoid with axes 30-45 mm, in its principal frame.
-inline ConvexPolyhedron paperGrain(std::mt19937_64& rng, int points = 24) {
-  std::uniform_real_distribution<double> size(0.030, 0.045);
-  std::normal_distribution<double> g;
-  const Vec3 half(0.5 * size(rng), 0.5 * size(rng), 0.5 * size(rng));
-  std::vector<Vec3> pts;
-  for (int i = 0; i < points; ++i) {
-    Vec3 v(g(rng), g(rng), g(rng));
-    pts.push_back(v.normalized().cwiseProduct(half));
-  }
-  return geom::toPrincipalFrame(geom::convexHull(pts)).shape;
-}
+using ballast::test::paperGrain;
 
 // Small rigid motion: translation up to `dx` per axis, rotation about a random axis up to `da` rad.
 inline Pose jitter(const Pose& p, std::mt19937_64& rng, double dx, double da) {

@@ -3,6 +3,8 @@
 // by brute-force triple-plane intersection, faces by the vertices on each plane: no hull code).
 #pragma once
 
+#include "../common/grains.hpp"
+
 #include "ballast/geom/polyhedron.hpp"
 
 #include <algorithm>
@@ -21,11 +23,7 @@ inline ConvexPolyhedron box(const Vec3& lo, const Vec3& hi) {
 
 inline ConvexPolyhedron unitCube() { return box(Vec3::Constant(-0.5), Vec3::Constant(0.5)); }
 
-inline Quat randomRotation(std::mt19937_64& rng) {
-  std::normal_distribution<double> g;
-  Quat q(g(rng), g(rng), g(rng), g(rng));
-  return q.normalized();
-}
+using ballast::test::randomRotation;
 
 // About `faces` random planes tangent to an ellipsoid of semi-axes `axes` (jittered): Voronoi-like cells
 // with ~15 polygonal faces when faces ~ 15.

@@ -1,6 +1,8 @@
 // Shapes and small scenes for the solver tests.
 #pragma once
 
+#include "../common/grains.hpp"
+
 #include "ballast/solver/simulation.hpp"
 
 #include <cmath>
@@ -18,20 +20,9 @@ inline ConvexPolyhedron box(const Vec3& size) {
   return geom::convexHull(pts);
 }
 
-inline Quat randomRotation(std::mt19937_64& rng) {
-  std::normal_distribution<double> g;
-  return Quat(g(rng), g(rng), g(rng), g(rng)).normalized();
-}
+using ballast::test::randomRotation;
 
-// Paper-sized grain: hull of random points on an ellipsoid with axes 30-45 mm, in its principal frame.
-inline ConvexPolyhedron paperGrain(std::mt19937_64& rng, int points = 24) {
-  std::uniform_real_distribution<double> size(0.030, 0.045);
-  std::normal_distribution<double> g;
-  const Vec3 half(0.5 * size(rng), 0.5 * size(rng), 0.5 * size(rng));
-  std::vector<Vec3> pts;
-  for (int i = 0; i < points; ++i) pts.push_back(Vec3(g(rng), g(rng), g(rng)).normalized().cwiseProduct(half));
-  return geom::toPrincipalFrame(geom::convexHull(pts)).shape;
-}
+using ballast::test::paperGrain;
 
 inline Material material(const char* name, double kn, double ks, double friction, double density) {
   Material m;
