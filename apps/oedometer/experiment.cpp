@@ -5,6 +5,7 @@
 #include "ballast/io/files.hpp"
 #include "ballast/io/snapshot.hpp"
 #include "ballast/shapegen/random.hpp"
+#include "plot/oedometer_figures.hpp"
 
 #include <toml++/toml.h>
 
@@ -489,6 +490,13 @@ class Experiment {
       }
       o << "\n  ]\n}\n";
     });
+    try {
+      writeOedometerFigures({out_}, out_);
+      log_.line("figures: " + out_ + "/fig4_load_displacement.png, " + out_ + "/fig5_stress_volume.png");
+    } catch (const std::exception& e) {
+      // The data files are written; a figure that cannot be drawn is no reason to call the run failed.
+      log_.line(std::string("warning: no figures: ") + e.what());
+    }
     log_.line(fmt("done: peak u %.4g m, residual u %.4g m, unloading stiffness %.4g N/m, %.0f steps, %.1f s wall",
                   res_.peakDisplacement, res_.residualDisplacement, res_.unloadingStiffness,
                   static_cast<double>(res_.steps), res_.wallSeconds));

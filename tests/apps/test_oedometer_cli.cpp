@@ -65,7 +65,8 @@ TEST(OedometerCli, MiniatureRunWritesEveryOutput) {
                           "\"unloading_stiffness\":", "\"name\": \"deposition\"", "\"name\": \"settling\"", "\"name\": \"loading\""})
     EXPECT_NE(summary.find(key), std::string::npos) << key;
   for (const char* f : {"oedometer_grains.pvd", "oedometer_grains_000000.vtu", "oedometer_grains_000002.vtu",
-                        "oedometer_contacts.pvd", "oedometer_walls.pvd", "oedometer.log"})
+                        "oedometer_contacts.pvd", "oedometer_walls.pvd", "oedometer.log", "config.toml",
+                        "fig4_load_displacement.png", "fig5_stress_volume.png"})
     EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
   // Same seed, same results whatever the thread count.
   const std::string out2 = out + "-2threads";
