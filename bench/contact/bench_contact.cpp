@@ -4,6 +4,8 @@
 // sorts, the fattened boxes and the cached witnesses work as they would in a run.
 #include "ballast/contact/pipeline.hpp"
 
+#include "../common/packing.hpp"
+
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -25,35 +27,11 @@ struct Packing {
   Vec3 lo = Vec3::Constant(1e9), hi = Vec3::Constant(-1e9);
 };
 
-// YADE text polyhedra: `id nv nf`, nv vertex lines, nf face lines; '#' comments. Only the vertices are
-// needed: each grain is their hull.
-std::vector<std::vector<Vec3>> readYade(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot open " + path);
-  std::vector<std::string> lines;
-  for (std::string l; std::getline(in, l);)
-    if (!l.empty() && l[0] != '#' && l.find_first_not_of(" \t\r") != std::string::npos) lines.push_back(l);
-  std::vector<std::vector<Vec3>> out;
-  for (size_t k = 0; k < lines.size();) {
-    std::istringstream h(lines[k++]);
-    int id = 0, nv = 0, nf = 0;
-    if (!(h >> id >> nv >> nf) || nv < 4 || k + nv + nf > lines.size())
-      throw std::runtime_error(path + ": bad header near data line " + std::to_string(k));
-    std::vector<Vec3> v(nv);
-    for (int i = 0; i < nv; ++i) {
-      std::istringstream s(lines[k++]);
-      if (!(s >> v[i].x() >> v[i].y() >> v[i].z())) throw std::runtime_error(path + ": bad vertex");
-    }
-    k += nf;
-    out.push_back(std::move(v));
-  }
-  return out;
-}
 
 const Packing& packing() {
   static const Packing p = [] {
     const char* env = std::getenv("BALLAST_PACKING");
-    const auto grains = readYade(env ? env : BALLAST_PACKING_FILE);
+    const auto grains = bench::yadeVertices(env ? env : BALLAST_PACKING_FILE);
     Packing out;
     for (const auto& v : grains) {
       // YADE writes 9 significant digits, so its polygonal faces are planar only to ~1e-9 of the

@@ -5,6 +5,8 @@
 // wall cost. Times are per grain.
 #include "ballast/contact/walls.hpp"
 
+#include "../common/packing.hpp"
+
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -22,28 +24,10 @@ using geom::Vec3;
 
 constexpr double kRadius = 0.15;
 
-// YADE text polyhedra: `id nv nf`, nv vertex lines, nf face lines; '#' comments. Each grain is the hull
-// of its vertices, moved to its principal frame.
+// Each grain of the packing is the hull of its vertices, moved to its principal frame.
 std::vector<geom::ConvexPolyhedron> readShapes(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot open " + path);
-  std::vector<std::string> lines;
-  for (std::string l; std::getline(in, l);)
-    if (!l.empty() && l[0] != '#' && l.find_first_not_of(" \t\r") != std::string::npos) lines.push_back(l);
   std::vector<geom::ConvexPolyhedron> out;
-  for (size_t k = 0; k < lines.size();) {
-    std::istringstream h(lines[k++]);
-    int id = 0, nv = 0, nf = 0;
-    if (!(h >> id >> nv >> nf) || nv < 4 || k + nv + nf > lines.size())
-      throw std::runtime_error(path + ": bad header near data line " + std::to_string(k));
-    std::vector<Vec3> v(nv);
-    for (int i = 0; i < nv; ++i) {
-      std::istringstream s(lines[k++]);
-      if (!(s >> v[i].x() >> v[i].y() >> v[i].z())) throw std::runtime_error(path + ": bad vertex");
-    }
-    k += nf;
-    out.push_back(geom::toPrincipalFrame(geom::convexHull(v, 1e-7)).shape);
-  }
+  for (const auto& v : bench::yadeVertices(path)) out.push_back(geom::toPrincipalFrame(geom::convexHull(v, 1e-7)).shape);
   return out;
 }
 

@@ -1,3 +1,3 @@
 add_executable(bench_solver bench_solver.cpp)
-target_link_libraries(bench_solver PRIVATE ballast::solver benchmark::benchmark ballast_warnings)
+target_link_libraries(bench_solver PRIVATE ballast::solver ballast::io benchmark::benchmark ballast_warnings)
 target_compile_definitions(bench_solver PRIVATE BALLAST_PACKING_FILE="${PROJECT_SOURCE_DIR}/data/yade-packing-241.txt")

@@ -5,6 +5,8 @@
 // per-stage times.
 #include "ballast/solver/simulation.hpp"
 
+#include "../common/packing.hpp"
+
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -21,29 +23,6 @@ namespace {
 using namespace ballast;
 using geom::Vec3;
 
-// YADE text polyhedra: `id nv nf`, nv vertex lines, nf face lines; '#' comments. Each grain is the hull
-// of its vertices.
-std::vector<std::vector<Vec3>> readYade(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot open " + path);
-  std::vector<std::string> lines;
-  for (std::string l; std::getline(in, l);)
-    if (!l.empty() && l[0] != '#' && l.find_first_not_of(" \t\r") != std::string::npos) lines.push_back(l);
-  std::vector<std::vector<Vec3>> out;
-  for (size_t k = 0; k < lines.size();) {
-    std::istringstream h(lines[k++]);
-    int id = 0, nv = 0, nf = 0;
-    if (!(h >> id >> nv >> nf) || nv < 4 || k + nv + nf > lines.size()) throw std::runtime_error(path + ": bad header");
-    std::vector<Vec3> v(nv);
-    for (int i = 0; i < nv; ++i) {
-      std::istringstream s(lines[k++]);
-      if (!(s >> v[i].x() >> v[i].y() >> v[i].z())) throw std::runtime_error(path + ": bad vertex");
-    }
-    k += nf;
-    out.push_back(std::move(v));
-  }
-  return out;
-}
 
 struct Packing {
   std::vector<geom::ConvexPolyhedron> shapes;
@@ -56,7 +35,7 @@ const Packing& packing() {
     const char* env = std::getenv("BALLAST_PACKING");
     Packing out;
     double top = 0.0;
-    for (const auto& v : readYade(env ? env : BALLAST_PACKING_FILE)) {
+    for (const auto& v : bench::yadeVertices(env ? env : BALLAST_PACKING_FILE)) {
       // 1e-7 merges YADE's 9-digit vertices back into its ~15.5 planar faces per grain.
       const geom::PrincipalShape ps = geom::toPrincipalFrame(geom::convexHull(v, 1e-7));
       out.shapes.push_back(ps.shape);
