@@ -1,6 +1,7 @@
 // `ballast intersect FILE`: intersection volume, centroid and normal of pairs of polyhedra read from a
 // YADE text-polyhedra file (polyhedra 2k and 2k+1 form pair k), one JSON object per pair per line.
 #include "commands.hpp"
+#include "errors.hpp"
 
 #include "ballast/geom/intersection.hpp"
 #include "ballast/io/files.hpp"
@@ -63,7 +64,7 @@ void addToMesh(io::VtuMesh& mesh, int pair, const Posed& a, const Posed& b, cons
 }
 
 int run(const std::string& file, const std::string& method, const std::string& vtu) {
-  try {
+  return withErrorExit("intersect", [&] {
     const auto polys = io::readYadeText(file);
     if (polys.size() % 2 != 0)
       throw io::InputError(file, 0, "holds " + std::to_string(polys.size()) +
@@ -85,12 +86,7 @@ int run(const std::string& file, const std::string& method, const std::string& v
     std::fflush(stdout);
     if (!vtu.empty()) io::writeVtu(vtu, mesh);
     return 0;
-  } catch (const io::InputError& e) {
-    std::fprintf(stderr, "ballast intersect: %s\n", e.what());
-  } catch (const io::OutputError& e) {
-    std::fprintf(stderr, "ballast intersect: %s\n", e.what());
-  }
-  return 2;
+  });
 }
 
 }  // namespace

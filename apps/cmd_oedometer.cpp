@@ -1,5 +1,6 @@
 // `ballast oedometer`: the paper's large oedometer test end to end (apps/oedometer/experiment.hpp).
 #include "commands.hpp"
+#include "errors.hpp"
 #include "interrupt.hpp"
 
 #include "ballast/io/files.hpp"
@@ -21,13 +22,11 @@ void addOedometerCommand(CLI::App& app, int& exitCode) {
       "bad values exit with code 2. SIGINT or SIGTERM writes OUT/restart.ckpt and stops (exit code 128 + signal);\n"
       "--restart continues from it with the same bits.");
   struct Options {
-    std::string preset = "soft", config, out = "oedometer-out", restart, checkpoint;
-    std::int64_t checkpointEvery = 0;
-    double checkpointMinutes = 10.0;
+    std::string preset = "soft", config, out = "oedometer-out", restart;
+    CheckpointArgs checkpoint;
     std::uint64_t seed = 1;
     int threads = 1;
     int grains = 0;
-    bool seedGiven = false, threadsGiven = false;
   };
   auto o = std::make_shared<Options>();
   cmd->add_option("--preset", o->preset, "soft (kn 1.5e11, dt 4.3e-6 s), medium (1.5e12, 1.36e-6 s), stiff (1.5e13, 4.3e-7 s)")
@@ -38,18 +37,13 @@ void addOedometerCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--grains", o->grains, "grains to place (default 400, as the paper)")->check(CLI::PositiveNumber);
   cmd->add_option("--out", o->out, "run folder (created if missing; on restart: default the original one)");
   cmd->add_option("--restart", o->restart, "continue from this checkpoint (its config and run folder are in it)");
-  cmd->add_option("--checkpoint", o->checkpoint, "checkpoint file (default: OUT/restart.ckpt)");
-  cmd->add_option("--checkpoint-every", o->checkpointEvery, "also write the checkpoint every N steps (default: 0, off)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--checkpoint-minutes", o->checkpointMinutes,
-                  "also write the checkpoint every M minutes of wall time (default: 10; 0: off)")
-      ->check(CLI::NonNegativeNumber);
+  addCheckpointOptions(cmd, o->checkpoint, "OUT/restart.ckpt; on restart: the file restarted from");
   cmd->callback([&exitCode, o, cmd] {
-    OedometerConfig c;
-    try {
+    exitCode = withErrorExit("oedometer", [&] {
+      OedometerConfig c;
       OedometerControl control;
-      control.checkpointEvery = o->checkpointEvery;
-      control.checkpointMinutes = o->checkpointMinutes;
+      control.checkpointEvery = o->checkpoint.every;
+      control.checkpointMinutes = o->checkpoint.minutes;
       control.interrupt = interruptFlag();
       OedometerResult r;
       installInterruptHandlers();
@@ -58,7 +52,7 @@ void addOedometerCommand(CLI::App& app, int& exitCode) {
           if (cmd->count(opt))
             throw io::InputError("command line", 0, std::string(opt) + ": the parameters of a restarted run come from its checkpoint");
         const std::string out = cmd->count("--out") ? o->out : std::string();
-        control.checkpoint = o->checkpoint.empty() ? o->restart : o->checkpoint;
+        control.checkpoint = o->checkpoint.file.empty() ? o->restart : o->checkpoint.file;
         r = resumeOedometer(o->restart, out, cmd->count("--threads") ? o->threads : 0, stderr, control);
       } else {
         applyPreset(c, o->preset);
@@ -73,24 +67,17 @@ void addOedometerCommand(CLI::App& app, int& exitCode) {
         std::filesystem::create_directories(o->out, ec);
         if (ec) throw io::OutputError("cannot create " + o->out + ": " + ec.message());
         io::writeFileAtomically(o->out + "/config.toml", [&](std::ostream& f) { f << configToml(c); });
-        control.checkpoint = o->checkpoint.empty() ? o->out + "/restart.ckpt" : o->checkpoint;
+        control.checkpoint = o->checkpoint.file.empty() ? o->out + "/restart.ckpt" : o->checkpoint.file;
         r = runOedometer(c, o->out, stderr, control);
       }
       if (r.interrupted) {
         const int sig = *interruptFlag();
         std::fprintf(stderr, "ballast oedometer: interrupted by %s; checkpoint written to %s\ncontinue with: ballast oedometer --restart %s\n",
                      signalName(sig).c_str(), control.checkpoint.c_str(), control.checkpoint.c_str());
-        exitCode = 128 + sig;
-        return;
+        return 128 + sig;
       }
-      exitCode = 0;
-    } catch (const io::InputError& e) {
-      std::fprintf(stderr, "ballast oedometer: %s\n", e.what());
-      exitCode = 2;
-    } catch (const io::OutputError& e) {
-      std::fprintf(stderr, "ballast oedometer: %s\n", e.what());
-      exitCode = 2;
-    }
+      return 0;
+    });
   });
 }
 

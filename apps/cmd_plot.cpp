@@ -1,5 +1,6 @@
 // `ballast plot RUN_DIR... [--out DIR]`: the paper's Fig. 4 and Fig. 5 of oedometer runs as PNG files.
 #include "commands.hpp"
+#include "errors.hpp"
 
 #include "ballast/io/files.hpp"
 #include "plot/oedometer_figures.hpp"
@@ -26,16 +27,10 @@ void addPlotCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("RUN_DIR", o->runs, "oedometer run folders (the --out of `ballast oedometer`)")->required();
   cmd->add_option("--out", o->out, "folder for the two PNG files (created if missing; default: the current folder)");
   cmd->callback([&exitCode, o] {
-    try {
+    exitCode = withErrorExit("plot", [&] {
       for (const std::string& path : writeOedometerFigures(o->runs, o->out)) std::printf("%s\n", path.c_str());
-      exitCode = 0;
-    } catch (const io::InputError& e) {
-      std::fprintf(stderr, "ballast plot: %s\n", e.what());
-      exitCode = 2;
-    } catch (const io::OutputError& e) {
-      std::fprintf(stderr, "ballast plot: %s\n", e.what());
-      exitCode = 2;
-    }
+      return 0;
+    });
   });
 }
 

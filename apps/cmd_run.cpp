@@ -4,6 +4,7 @@
 // without its extension, in the working directory). SIGINT/SIGTERM write the checkpoint and stop with
 // exit code 128 + signal; --restart continues the run with the same bits.
 #include "commands.hpp"
+#include "errors.hpp"
 #include "interrupt.hpp"
 
 #include "ballast/io/files.hpp"
@@ -19,14 +20,13 @@ namespace ballast::apps {
 namespace {
 
 struct RunArgs {
-  std::string scene, restart, out, checkpoint;
+  std::string scene, restart, out;
   int threads = 0;
-  std::int64_t checkpointEvery = 0;
-  double checkpointMinutes = 10.0;
+  CheckpointArgs checkpoint;
 };
 
 int run(const RunArgs& a) {
-  try {
+  return withErrorExit("run", [&] {
     if (a.scene.empty() == a.restart.empty())
       throw io::InputError("command line", 0, "give either a scene file or --restart CHECKPOINT");
     installInterruptHandlers();
@@ -56,9 +56,9 @@ int run(const RunArgs& a) {
                   scene.stages.size(), sim->options().threads, out.c_str());
     }
     io::RunControl control;
-    control.checkpoint = a.checkpoint.empty() ? (std::filesystem::path(out) / "restart.ckpt").string() : a.checkpoint;
-    control.checkpointEvery = a.checkpointEvery;
-    control.checkpointMinutes = a.checkpointMinutes;
+    control.checkpoint = a.checkpoint.file.empty() ? (std::filesystem::path(out) / "restart.ckpt").string() : a.checkpoint.file;
+    control.checkpointEvery = a.checkpoint.every;
+    control.checkpointMinutes = a.checkpoint.minutes;
     control.interrupt = interruptFlag();
     std::fflush(stdout);
     const io::RunSummary s = io::runScene(scene, *sim, out, stdout, control, a.restart.empty() ? nullptr : &resume);
@@ -72,16 +72,7 @@ int run(const RunArgs& a) {
       return 128 + sig;
     }
     return 0;
-  } catch (const io::InputError& e) {
-    std::fprintf(stderr, "ballast run: %s\n", e.what());
-    return 2;
-  } catch (const io::OutputError& e) {
-    std::fprintf(stderr, "ballast run: %s\n", e.what());
-    return 1;
-  } catch (const std::filesystem::filesystem_error& e) {
-    std::fprintf(stderr, "ballast run: %s\n", e.what());
-    return 1;
-  }
+  });
 }
 
 }  // namespace
@@ -97,12 +88,7 @@ void addRunCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--threads", a->threads, "Worker threads (default: the scene's, else 1)")->check(CLI::Range(1, 256));
   cmd->add_option("--out", a->out,
                   "Output folder (default: the scene file's name without extension; on restart the original one)");
-  cmd->add_option("--checkpoint", a->checkpoint, "Checkpoint file (default: OUT/restart.ckpt)");
-  cmd->add_option("--checkpoint-every", a->checkpointEvery, "Also write the checkpoint every N steps (default: 0, off)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--checkpoint-minutes", a->checkpointMinutes,
-                  "Also write the checkpoint every M minutes of wall time (default: 10; 0: off)")
-      ->check(CLI::NonNegativeNumber);
+  addCheckpointOptions(cmd, a->checkpoint, "OUT/restart.ckpt");
   cmd->callback([&exitCode, a] { exitCode = run(*a); });
 }
 

@@ -314,7 +314,8 @@ class Experiment {
     res_.placed = static_cast<int>(placed.poses.size());
     res_.trials = placed.trials;
     log_.line(fmt("placement: %.0f grains in %.0f trials (%.2f s)", res_.placed, res_.trials, seconds(t)));
-    if (res_.placed == 0) throw std::runtime_error("no grain could be placed");
+    if (res_.placed == 0)
+      throw io::InputError("config", 0, "grains: not one grain fits in the cylinder in " + std::to_string(res_.trials) + " trials");
     solver::SimulationOptions opt;
     opt.dt = c_.dt;
     opt.gravity = Vec3(0, 0, -c_.depositionGravityFactor * c_.gravity);
