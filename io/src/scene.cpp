@@ -520,6 +520,10 @@ struct Parser {
     }
     o.history = t.string("history").value_or(o.history);
     o.final = t.string("final").value_or(o.final);
+    if (auto e = t.integer("vtu_every")) {
+      if (*e < 0) t.fail(*out->get("vtu_every"), "vtu_every", "must be >= 0 (0: no snapshots)");
+      o.vtuEvery = *e;
+    }
     if (const toml::node* cols = t.get("columns")) {
       const toml::array* a = cols->as_array();
       if (!a) t.fail(*cols, "columns", "expected an array of column names");

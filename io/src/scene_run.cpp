@@ -3,11 +3,14 @@
 #include "ballast/io/checkpoint.hpp"
 #include "ballast/io/files.hpp"
 #include "ballast/io/scene.hpp"
+#include "ballast/io/snapshot.hpp"
 #include "ballast/io/yade_text.hpp"
 
 #include <chrono>
 #include <cmath>
+#include <algorithm>
 #include <filesystem>
+#include <memory>
 
 namespace ballast::io {
 
@@ -74,6 +77,25 @@ const char* reasonName(solver::StopReason r) {
   }
 }
 
+// Walls drawn to the size of the grains: planes a little wider than the packing, the cylinder as high.
+WallDrawing drawingFor(const solver::Simulation& sim) {
+  geom::Vec3 lo = geom::Vec3::Constant(1e300), hi = geom::Vec3::Constant(-1e300);
+  const solver::Bodies& b = sim.bodies();
+  for (int i = 0; i < b.size(); ++i) {
+    if (!b.alive[i]) continue;
+    const double r = sim.shapes()[b.shape[i]].radius + sim.shapes()[b.shape[i]].center.norm();
+    lo = lo.cwiseMin(b.pose[i].t - geom::Vec3::Constant(r));
+    hi = hi.cwiseMax(b.pose[i].t + geom::Vec3::Constant(r));
+  }
+  WallDrawing d;
+  if (hi.x() < lo.x()) return d;
+  d.planeHalfSize = 0.6 * std::max({hi.x() - lo.x(), hi.y() - lo.y(), hi.z() - lo.z()});
+  d.planeThickness = 0.05 * d.planeHalfSize;
+  d.cylinderBottom = lo.z();
+  d.cylinderTop = hi.z();
+  return d;
+}
+
 }  // namespace
 
 RunSummary runScene(const Scene& scene, solver::Simulation& sim, const std::string& outDir, std::FILE* log,
@@ -107,6 +129,14 @@ RunSummary runScene(const Scene& scene, solver::Simulation& sim, const std::stri
     writeFileAtomically(outPath(scene.output.history), [&](std::ostream& o) { o << history; });
   };
 
+  std::unique_ptr<SnapshotSeries> snapshots;
+  WallDrawing drawing;
+  if (scene.output.vtuEvery > 0) {
+    drawing = resume ? resume->drawing : drawingFor(sim);
+    snapshots = std::make_unique<SnapshotSeries>(outDir, "snapshot", drawing);
+    if (resume) snapshots->resume(resume->snapshotTimes);
+    else snapshots->write(sim);
+  }
   const size_t first = resume ? static_cast<size_t>(resume->stage) : 0;
   for (size_t k = first; k < scene.stages.size(); ++k) {
     const SceneStage& st = scene.stages[k];
@@ -172,12 +202,16 @@ RunSummary runScene(const Scene& scene, solver::Simulation& sim, const std::stri
       std::vector<std::uint8_t> reasons;
       for (solver::StopReason r : summary.reasons) reasons.push_back(static_cast<std::uint8_t>(r));
       w.putVector(reasons);
+      w.putVector(snapshots ? snapshots->times() : std::vector<double>{});
+      for (double x : {drawing.planeHalfSize, drawing.planeThickness, drawing.cylinderBottom, drawing.cylinderTop}) w.put(x);
+      w.put<std::int32_t>(drawing.cylinderSegments);
       writeCheckpoint(control.checkpoint, sim, "run", w);
       ++summary.checkpoints;
       lastCheckpoint = Clock::now();
     };
     const solver::StopReason reason = sim.run(stop, [&](const solver::Simulation& s) {
       if (s.stepCount() % every == 0) record();
+      if (snapshots && s.stepCount() % scene.output.vtuEvery == 0) snapshots->write(s);
       const bool interrupted = control.interrupt && *control.interrupt != 0;
       if (!control.checkpoint.empty() &&
           (interrupted || (control.checkpointEvery > 0 && s.stepCount() % control.checkpointEvery == 0) ||
@@ -207,6 +241,7 @@ RunSummary runScene(const Scene& scene, solver::Simulation& sim, const std::stri
       std::fflush(log);
     }
   }
+  if (!summary.interrupted && snapshots && sim.stepCount() % scene.output.vtuEvery != 0) snapshots->write(sim);
   if (!summary.interrupted && !scene.output.final.empty()) {
     std::vector<YadePolyhedron> polys;
     const solver::Bodies& b = sim.bodies();
@@ -249,6 +284,11 @@ RestartedRun restartScene(const std::string& path, int threads) {
     if (v > static_cast<std::uint8_t>(solver::StopReason::Observer)) r.fail("stop reasons", "value out of range");
     out.resume.reasons.push_back(static_cast<solver::StopReason>(v));
   }
+  out.resume.snapshotTimes = r.getVector<double>("snapshot times");
+  WallDrawing& d = out.resume.drawing;
+  for (double* x : {&d.planeHalfSize, &d.planeThickness, &d.cylinderBottom, &d.cylinderTop}) *x = r.get<double>("wall drawing");
+  d.cylinderSegments = r.get<std::int32_t>("wall drawing");
+  if (d.cylinderSegments < 3 || d.cylinderSegments > 100000) r.fail("wall drawing", "bad segment count");
   if (!r.atEnd()) r.fail("end", "unexpected bytes after the runner state");
   out.scene = parseScene(text, file, baseDir);
   if (out.resume.stage < 0 || out.resume.stage >= static_cast<int>(out.scene.stages.size()))

@@ -33,6 +33,7 @@ std::string writeScene(const std::string& dir) {
   scene = std::regex_replace(scene, std::regex("steps = 1500"), "steps = 400");
   scene = std::regex_replace(scene, std::regex("time = 0\\.03\n"), "time = 0.004\n");
   scene = std::regex_replace(scene, std::regex("start = 0\\.007, duration = 0\\.02"), "start = 0.001, duration = 0.003");
+  scene = std::regex_replace(scene, std::regex("\nevery = 100\n"), "\nevery = 100\nvtu_every = 250\n");
   const std::string path = dir + "/scene.toml";
   std::ofstream(path) << scene;
   return path;
@@ -73,6 +74,12 @@ TEST(RestartCli, RunInterruptedBySigtermEndsWithTheSameBits) {
   EXPECT_NE(again.out.find("resumed at step"), std::string::npos) << again.out;
   EXPECT_EQ(readFile(out + "/history.csv"), full);
   EXPECT_EQ(readFile(out + "/final.txt"), readFile(dir + "/ref/final.txt"));
+  // Snapshots at steps 0, 250, ... and the end: the same files and collections.
+  for (const char* f : {"snapshot_grains.pvd", "snapshot_contacts.pvd", "snapshot_walls.pvd", "snapshot_grains_000000.vtu",
+                        "snapshot_grains_000003.vtu", "snapshot_contacts_000004.vtu", "snapshot_walls_000004.vtu"}) {
+    ASSERT_TRUE(fs::exists(dir + "/ref/" + f)) << f;
+    EXPECT_EQ(readFile(out + "/" + f), readFile(dir + "/ref/" + f)) << f;
+  }
 }
 
 TEST(RestartCli, OedometerInterruptedThreeTimesEndsWithTheSameBits) {

@@ -4,6 +4,7 @@
 // outputs (a CSV history of chosen columns every N steps, the final state as YADE text).
 #pragma once
 
+#include "ballast/io/snapshot.hpp"
 #include "ballast/solver/simulation.hpp"
 
 #include <csignal>
@@ -48,6 +49,7 @@ struct SceneOutput {
   std::string history = "history.csv";  // "" for none
   std::vector<SceneColumn> columns;
   std::string final = "final.txt";      // YADE text of the final grains; "" for none
+  std::int64_t vtuEvery = 0;            // > 0: VTU/PVD snapshots at the start, every N steps and at the end
 };
 
 struct Scene {
@@ -87,6 +89,8 @@ struct RunResume {
   double originTime = 0.0;
   std::string history;
   std::vector<solver::StopReason> reasons;
+  std::vector<double> snapshotTimes;
+  WallDrawing drawing;  // of the walls in the snapshots, fixed at the start of the run
 };
 
 struct RunSummary {
@@ -98,7 +102,7 @@ struct RunSummary {
 };
 
 // Runs the stages (from `resume` when given), writing the history CSV (atomically after each stage and
-// when interrupted) and the final state into `outDir`; progress lines go to `log` when given. Throws
+// when interrupted), the snapshots (snapshot_{grains,contacts,walls}.pvd) and the final state into `outDir`; progress lines go to `log` when given. Throws
 // OutputError when a file cannot be written.
 RunSummary runScene(const Scene& scene, solver::Simulation& sim, const std::string& outDir, std::FILE* log = nullptr,
                     const RunControl& control = {}, const RunResume* resume = nullptr);
