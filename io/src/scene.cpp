@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -30,7 +31,9 @@ class Table {
   [[noreturn]] void fail(const toml::node& n, const std::string& key, const std::string& msg) const {
     throw InputError(file_, lineOf(n), "'" + path(key) + "': " + msg);
   }
-  [[noreturn]] void failHere(const std::string& msg) const { throw InputError(file_, lineOf(t_), where_ + ": " + msg); }
+  [[noreturn]] void failHere(const std::string& msg) const {
+    throw InputError(file_, lineOf(t_), where_.empty() ? msg : where_ + ": " + msg);
+  }
   std::string path(const std::string& key) const { return where_.empty() ? key : where_ + "." + key; }
   const toml::table& raw() const { return t_; }
   int line() const { return lineOf(t_); }
@@ -155,7 +158,32 @@ struct Parser {
 
   std::string resolve(const std::string& p) const {
     const std::filesystem::path path(p);
-    return path.is_absolute() || baseDir.empty() ? p : (std::filesystem::path(baseDir) / path).string();
+    return path.is_absolute() || baseDir.empty() ? p : (std::filesystem::path(baseDir) / path).lexically_normal().string();
+  }
+
+  // The resolved path of a file named by `key`; an error naming the key when it cannot be opened (a
+  // malformed file is reported by its reader, naming that file and its line).
+  std::string existing(Table& t, const std::string& key, const std::string& name) const {
+    const std::string path = resolve(name);
+    if (!std::ifstream(path, std::ios::binary) || std::filesystem::is_directory(path))
+      t.fail(*t.raw().get(key), key, "cannot open '" + path + "'");
+    return path;
+  }
+
+  // Runs `read` on a file named by `key`; its errors keep naming that file and its line, and say which
+  // key of which scene asked for it.
+  template <class Read>
+  void nested(Table& t, const std::string& key, Read&& read) const {
+    try {
+      read();
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      const std::string prefix = e.line() > 0 ? e.file() + ":" + std::to_string(e.line()) + ": " : e.file() + ": ";
+      const std::string message = what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what;
+      throw InputError(e.file(), e.line(),
+                       message + " (read for '" + t.path(key) + "' at " + file + ":" +
+                           std::to_string(lineOf(*t.raw().get(key))) + ")");
+    }
   }
 
   int material(Table& t, const std::string& key, const char* fallback = nullptr) {
@@ -237,7 +265,10 @@ struct Parser {
       if (*n < 1 || *n > 256) t.fail(*s->get("threads"), "threads", "must be 1..256");
       o.threads = static_cast<int>(*n);
     }
-    if (auto m = t.number("margin")) o.margin = *m;
+    if (auto m = t.number("margin")) {
+      if (*m < 0.0) t.fail(*s->get("margin"), "margin", "must be >= 0");
+      o.margin = *m;
+    }
     t.finish();
   }
 
@@ -269,8 +300,10 @@ struct Parser {
     Table t(*g, "grains", file);
     // Shapes: the library first, then the boxes; YADE grains get shapes of their own after those.
     if (auto lib = t.string("library")) {
-      const shapegen::ShapeLibrary l = readShapeLibrary(resolve(*lib));
-      for (const auto& grain : l.grains) scene.shapes.push_back(grain.shape);
+      const std::string path = existing(t, "library", *lib);
+      nested(t, "library", [&] {
+        for (const auto& grain : readShapeLibrary(path).grains) scene.shapes.push_back(grain.shape);
+      });
     }
     for (const toml::table* b : t.tables("box")) {
       Table bt(*b, "grains.box", file);
@@ -325,21 +358,25 @@ struct Parser {
     if (auto yade = t.string("yade")) {
       const int mat = material(t, "yade_material", scene.materials.front().name.c_str());
       const double tol = t.positive("merge_tolerance", 1e-7);
-      const std::string path = resolve(*yade);
-      for (const YadePolyhedron& p : readYadeText(path)) {
-        geom::PrincipalShape ps;
-        try {
-          ps = geom::toPrincipalFrame(geom::convexHull(p.vertices, tol));
-        } catch (const geom::GeomError& e) {
-          throw InputError(path, p.line, std::string("polyhedron ") + std::to_string(p.id) + ": " + e.what());
+      if (tol > 1e-3) t.fail(*g->get("merge_tolerance"), "merge_tolerance", "must be at most 1e-3 (a relative tolerance)");
+      const std::string path = existing(t, "yade", *yade);
+      nested(t, "yade", [&] {
+        for (const YadePolyhedron& p : readYadeText(path)) {
+          geom::PrincipalShape ps;
+          const geom::ConvexPolyhedron hull = toConvexPolyhedron(p, path, tol);
+          try {
+            ps = geom::toPrincipalFrame(hull);
+          } catch (const geom::GeomError& e) {
+            throw InputError(path, p.line, std::string("polyhedron ") + std::to_string(p.id) + ": " + e.what());
+          }
+          solver::GrainSpec s;
+          s.shape = static_cast<int>(scene.shapes.size());
+          s.material = mat;
+          s.pose = ps.placed;
+          scene.shapes.push_back(std::move(ps.shape));
+          scene.grains.push_back(s);
         }
-        solver::GrainSpec s;
-        s.shape = static_cast<int>(scene.shapes.size());
-        s.material = mat;
-        s.pose = ps.placed;
-        scene.shapes.push_back(std::move(ps.shape));
-        scene.grains.push_back(s);
-      }
+      });
     } else {
       t.get("yade_material");
       t.get("merge_tolerance");
@@ -409,7 +446,10 @@ struct Parser {
         if (!(*v > 0.0)) t.fail(*st->get("unbalanced"), "unbalanced", "must be positive");
         s.stop.unbalanced = *v;
       }
-      if (auto n = t.integer("min_steps")) s.stop.minSteps = *n;
+      if (auto n = t.integer("min_steps")) {
+        if (*n < 0) t.fail(*st->get("min_steps"), "min_steps", "must be >= 0");
+        s.stop.minSteps = *n;
+      }
       if (s.stop.steps == 0 && s.stop.time == 0.0) t.failHere("needs steps or time (an unbalanced-force stop alone may never come)");
       s.gravity = t.vec3("gravity");
       s.damping = t.number("damping");
@@ -515,7 +555,7 @@ struct Parser {
     }
     Table t(*out, "output", file);
     if (auto e = t.integer("every")) {
-      if (*e < 1) t.fail(*out->get("every"), "every", "must be >= 1");
+      if (*e < 1 || *e > std::numeric_limits<int>::max()) t.fail(*out->get("every"), "every", "must be 1..2147483647");
       o.every = static_cast<int>(*e);
     }
     o.history = t.string("history").value_or(o.history);

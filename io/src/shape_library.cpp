@@ -8,6 +8,7 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <ostream>
 #include <sstream>
 #include <string_view>
@@ -192,33 +193,89 @@ Grain readGrain(Reader& r, size_t index) {
   }
   g.placed.t = r.vec3(r.keyword("placed_translation", 3), 1);
   g.mass.volume = r.real(r.keyword("volume", 1)[1]);
+  const int volumeLine = r.line();
   if (!(g.mass.volume > 0.0)) r.fail("volume must be > 0");
   g.mass.centroid = Vec3::Zero();
   g.mass.inertia = r.vec3(r.keyword("inertia", 3), 1).asDiagonal();
+  const int inertiaLine = r.line();
   const int nv = r.integer(r.keyword("vertices", 1)[1], 4, maxCount);
-  std::vector<Vec3> verts(nv);
+  const int verticesLine = r.line();
+  // Nothing is allocated from a count before its records are read: a corrupt count must not ask for
+  // gigabytes (the file ends first).
+  std::vector<Vec3> verts;
+  std::vector<int> vertexLines;
   for (int i = 0; i < nv; ++i) {
     const auto& w = r.next("a vertex");
     if (w.size() != 3) r.fail("a vertex needs 3 coordinates, found " + std::to_string(w.size()));
-    verts[i] = r.vec3(w, 0);
+    verts.push_back(r.vec3(w, 0));
+    vertexLines.push_back(r.line());
   }
   const auto& fw = r.keyword("faces", 1);
   const int facesLine = r.line();
   const int nf = r.integer(fw[1], 4, maxCount);
-  std::vector<std::vector<int>> faces(nf);
+  std::vector<std::vector<int>> faces;
+  std::vector<int> faceLines;
+  std::map<std::pair<int, int>, int> directed;  // edge (from, to) -> line of its face
+  std::vector<char> used(verts.size(), 0);
   for (int f = 0; f < nf; ++f) {
     const auto& w = r.next("a face");
     const int k = r.integer(w[0], 3, nv);
     if (static_cast<int>(w.size()) != k + 1)
       r.fail("face of " + std::to_string(k) + " vertices lists " + std::to_string(w.size() - 1));
-    for (int j = 1; j <= k; ++j) faces[f].push_back(r.integer(w[j], 0, nv - 1));
+    std::vector<int> face;
+    for (int j = 1; j <= k; ++j) {
+      const int v = r.integer(w[j], 0, nv - 1);
+      if (std::find(face.begin(), face.end(), v) != face.end()) r.fail("vertex " + std::to_string(v) + " appears twice in the face");
+      face.push_back(v);
+      used[v] = 1;
+    }
+    for (int j = 0; j < k; ++j) {
+      const auto [it, fresh] = directed.emplace(std::make_pair(face[j], face[(j + 1) % k]), r.line());
+      if (!fresh)
+        r.fail("this face and the face on line " + std::to_string(it->second) + " both run edge " + std::to_string(face[j]) +
+               "->" + std::to_string(face[(j + 1) % k]) + ": faces must be counter-clockwise seen from outside");
+    }
+    faces.push_back(std::move(face));
+    faceLines.push_back(r.line());
   }
+  const std::string grain = "grain " + std::to_string(index) + ": ";
+  for (const auto& [edge, line] : directed)
+    if (!directed.count({edge.second, edge.first}))
+      throw InputError(r.name(), line, grain + "edge " + std::to_string(edge.first) + "-" + std::to_string(edge.second) +
+                                           " is on this face only: the faces do not close the polyhedron (is the face count right?)");
+  for (int v = 0; v < nv; ++v)
+    if (!used[v]) throw InputError(r.name(), vertexLines[v], grain + "vertex " + std::to_string(v) + " is on no face (is the vertex count right?)");
   try {
     g.shape = geom::fromFaces(std::move(verts), faces);
   } catch (const geom::GeomError& e) {
     throw InputError(r.name(), facesLine, std::string("the faces of grain ") + std::to_string(index) +
                                               " do not form a closed polyhedron: " + e.what());
   }
+  // Convex, with flat outward faces: every vertex behind (or on) every face's plane, each face's own
+  // vertices on it, to round-off of a written library (1e-9 of the grain's size).
+  const double tol = 1e-9 * 2.0 * g.shape.radius;
+  for (int f = 0; f < g.shape.faceCount(); ++f) {
+    const geom::Plane& pl = g.shape.planes[f];
+    for (int v : g.shape.face(f))
+      if (std::abs(pl.n.dot(g.shape.vertices[v]) - pl.d) > tol)
+        throw InputError(r.name(), faceLines[f], grain + "the face is not flat (vertex " + std::to_string(v) + " is off its plane)");
+    for (int v = 0; v < g.shape.vertexCount(); ++v)
+      if (pl.n.dot(g.shape.vertices[v]) - pl.d > tol)
+        throw InputError(r.name(), faceLines[f], grain + "vertex " + std::to_string(v) +
+                                                     " lies outside this face's plane: the grain is not convex (or the "
+                                                     "face is not counter-clockwise seen from outside)");
+  }
+  // The stored mass properties are those of the shape, in its principal frame.
+  const geom::MassProperties mp = geom::massProperties(g.shape);
+  if (std::abs(mp.volume - g.mass.volume) > 1e-9 * g.mass.volume)
+    throw InputError(r.name(), volumeLine, grain + "volume " + num(g.mass.volume) + " is not the volume of its shape (" + num(mp.volume) + ")");
+  if (mp.centroid.norm() > 1e-9 * g.shape.radius)
+    throw InputError(r.name(), verticesLine, grain + "the vertices are not in the principal frame (centroid " + num(mp.centroid.norm()) + " from the origin)");
+  const double trace = mp.inertia.trace();
+  for (int a = 0; a < 3; ++a)
+    if (std::abs(mp.inertia(a, a) - g.mass.inertia(a, a)) > 1e-9 * trace)
+      throw InputError(r.name(), inertiaLine, grain + "inertia does not match its shape (computed " + num(mp.inertia(0, 0)) +
+                                                  " " + num(mp.inertia(1, 1)) + " " + num(mp.inertia(2, 2)) + ")");
   return g;
 }
 
@@ -257,7 +314,6 @@ ShapeLibrary parseShapeLibrary(const std::string& text, const std::string& name)
       r.fail(std::string(keys[a]) + " must satisfy 0 < min <= max");
   }
   const int n = r.integer(r.keyword("grains", 1)[1], 0, maxCount);
-  lib.grains.reserve(n);
   for (int i = 0; i < n; ++i) lib.grains.push_back(readGrain(r, static_cast<size_t>(i)));
   r.keyword("end", 0);
   if (!r.atEnd()) {

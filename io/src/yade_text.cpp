@@ -2,10 +2,13 @@
 
 #include "ballast/io/files.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <limits>
+#include <map>
 #include <sstream>
 
 namespace ballast::io {
@@ -15,6 +18,7 @@ namespace {
 struct Lines {
   std::vector<std::pair<int, std::string>> rows;
   size_t next = 0;
+  int total = 0;  // lines in the text: where an unexpected end of file is reported
 };
 
 Lines splitLines(const std::string& text) {
@@ -28,6 +32,7 @@ Lines splitLines(const std::string& text) {
     if (first == std::string::npos || line[first] == '#') continue;
     l.rows.emplace_back(number, line);
   }
+  l.total = std::max(number, 1);
   return l;
 }
 
@@ -47,6 +52,42 @@ bool parseNumber(const std::string& s, T& v) {
   return ec == std::errc() && ptr == end;
 }
 
+constexpr long maxVertices = 100000, maxFaces = 200000;
+
+// The faces must close a surface: every edge joins exactly two faces that run it in opposite
+// directions, and every vertex is on a face. A wrong count in a header usually shows up here, as the
+// next polyhedron's lines are taken for faces (or faces for vertices).
+void checkSurface(const YadePolyhedron& p, const std::string& name) {
+  const std::string poly = "polyhedron " + std::to_string(p.id) + " (header line " + std::to_string(p.line) + "): ";
+  std::map<std::pair<int, int>, size_t> directed;  // (from, to) -> face
+  for (size_t f = 0; f < p.faces.size(); ++f) {
+    const auto& face = p.faces[f];
+    for (size_t i = 0; i < face.size(); ++i) {
+      const int a = face[i], b = face[(i + 1) % face.size()];
+      const auto [it, fresh] = directed.emplace(std::make_pair(a, b), f);
+      if (!fresh)
+        throw InputError(name, p.faceLines[f],
+                         poly + "this face and the face on line " + std::to_string(p.faceLines[it->second]) +
+                             " both run edge " + std::to_string(a) + "->" + std::to_string(b) +
+                             " the same way: faces must be listed all counter-clockwise (or all clockwise) and "
+                             "each edge shared by two faces");
+    }
+  }
+  for (const auto& [edge, f] : directed)
+    if (!directed.count({edge.second, edge.first}))
+      throw InputError(name, p.faceLines[f],
+                       poly + "edge " + std::to_string(edge.first) + "-" + std::to_string(edge.second) +
+                           " of this face is on no other face: the faces do not close the polyhedron (is the face "
+                           "count in the header right?)");
+  std::vector<char> used(p.vertices.size(), 0);
+  for (const auto& face : p.faces)
+    for (int k : face) used[k] = 1;
+  for (size_t k = 0; k < used.size(); ++k)
+    if (!used[k])
+      throw InputError(name, p.vertexLines[k],
+                       poly + "vertex " + std::to_string(k) + " is on no face (is the vertex count in the header right?)");
+}
+
 }  // namespace
 
 std::vector<YadePolyhedron> parseYadeText(const std::string& text, const std::string& name) {
@@ -61,41 +102,61 @@ std::vector<YadePolyhedron> parseYadeText(const std::string& text, const std::st
       throw InputError(name, headerLine, "expected a polyhedron header 'id nvertices nfaces', got '" + header + "'");
     if (nv < 4) throw InputError(name, headerLine, "a polyhedron needs at least 4 vertices, header says " + std::to_string(nv));
     if (nf < 4) throw InputError(name, headerLine, "a polyhedron needs at least 4 faces, header says " + std::to_string(nf));
-    if (nv > 100000 || nf > 200000) throw InputError(name, headerLine, "implausible vertex or face count");
+    if (nv > maxVertices || nf > maxFaces)
+      throw InputError(name, headerLine,
+                       "implausible vertex or face count " + std::to_string(nv) + " " + std::to_string(nf) +
+                           " (at most " + std::to_string(maxVertices) + " vertices and " + std::to_string(maxFaces) +
+                           " faces per polyhedron)");
     p.line = headerLine;
+    // Where a record line belongs: with a wrong count in a header the lines that follow are taken for
+    // something else, and this says for what.
+    auto of = [&](const char* what, long i, long n) {
+      return " (" + std::string(what) + " " + std::to_string(i + 1) + " of " + std::to_string(n) + " of polyhedron " +
+             std::to_string(p.id) + ", header line " + std::to_string(headerLine) + ")";
+    };
+    // Nothing is reserved from the header's counts: a wrong count must not allocate for it.
     for (long i = 0; i < nv; ++i) {
       if (lines.next >= lines.rows.size())
-        throw InputError(name, 0, "file ends inside polyhedron " + std::to_string(p.id) + " (header line " +
-                                      std::to_string(headerLine) + "): expected " + std::to_string(nv) +
-                                      " vertices, found " + std::to_string(i));
+        throw InputError(name, lines.total,
+                         "file ends inside polyhedron " + std::to_string(p.id) + " (header line " +
+                             std::to_string(headerLine) + "): expected " + std::to_string(nv) + " vertices, found " +
+                             std::to_string(i));
       const auto& [ln, row] = lines.rows[lines.next++];
       const auto t = tokens(row);
       geom::Vec3 v;
       if (t.size() != 3 || !parseNumber(t[0], v.x()) || !parseNumber(t[1], v.y()) || !parseNumber(t[2], v.z()))
-        throw InputError(name, ln, "expected a vertex 'x y z', got '" + row + "'");
-      if (!v.allFinite()) throw InputError(name, ln, "vertex coordinate is not finite");
+        throw InputError(name, ln, "expected a vertex 'x y z', got '" + row + "'" + of("vertex", i, nv));
+      if (!v.allFinite()) throw InputError(name, ln, "vertex coordinate is not finite" + of("vertex", i, nv));
       p.vertices.push_back(v);
+      p.vertexLines.push_back(ln);
     }
     for (long i = 0; i < nf; ++i) {
       if (lines.next >= lines.rows.size())
-        throw InputError(name, 0, "file ends inside polyhedron " + std::to_string(p.id) + " (header line " +
-                                      std::to_string(headerLine) + "): expected " + std::to_string(nf) +
-                                      " faces, found " + std::to_string(i));
+        throw InputError(name, lines.total,
+                         "file ends inside polyhedron " + std::to_string(p.id) + " (header line " +
+                             std::to_string(headerLine) + "): expected " + std::to_string(nf) + " faces, found " +
+                             std::to_string(i));
       const auto& [ln, row] = lines.rows[lines.next++];
       const auto t = tokens(row);
-      if (t.size() < 3) throw InputError(name, ln, "a face needs at least 3 vertex indices, got '" + row + "'");
+      if (t.size() < 3)
+        throw InputError(name, ln, "a face needs at least 3 vertex indices, got '" + row + "'" + of("face", i, nf));
       std::vector<int> face;
       for (const auto& s : t) {
         int k = 0;
-        if (!parseNumber(s, k)) throw InputError(name, ln, "expected vertex indices, got '" + s + "'");
+        if (!parseNumber(s, k)) throw InputError(name, ln, "expected vertex indices, got '" + s + "'" + of("face", i, nf));
         if (k < 0 || k >= nv)
-          throw InputError(name, ln, "vertex index " + s + " out of range 0.." + std::to_string(nv - 1));
+          throw InputError(name, ln, "vertex index " + s + " out of range 0.." + std::to_string(nv - 1) + of("face", i, nf));
+        if (std::find(face.begin(), face.end(), k) != face.end())
+          throw InputError(name, ln, "vertex index " + s + " appears twice in one face" + of("face", i, nf));
         face.push_back(k);
       }
       p.faces.push_back(std::move(face));
+      p.faceLines.push_back(ln);
     }
+    checkSurface(p, name);
     out.push_back(std::move(p));
   }
+  if (out.empty()) throw InputError(name, 0, "no polyhedra (the file is empty or holds only comments)");
   return out;
 }
 
@@ -107,12 +168,51 @@ std::vector<YadePolyhedron> readYadeText(const std::string& path) {
   return parseYadeText(ss.str(), path);
 }
 
-geom::ConvexPolyhedron toConvexPolyhedron(const YadePolyhedron& p, const std::string& file) {
+geom::ConvexPolyhedron toConvexPolyhedron(const YadePolyhedron& p, const std::string& file, double mergeTolerance) {
+  const std::string poly = "polyhedron " + std::to_string(p.id);
+  geom::ConvexPolyhedron hull;
   try {
-    return geom::convexHull(p.vertices);
+    hull = geom::convexHull(p.vertices, mergeTolerance);
   } catch (const geom::GeomError& e) {
-    throw InputError(file, p.line, "polyhedron " + std::to_string(p.id) + " is not a solid: " + e.what());
+    throw InputError(file, p.line, poly + " is not a solid: " + e.what());
   }
+  // How far a point lies inside the hull (<= 0 on or outside its boundary).
+  auto depth = [&](const geom::Vec3& x) {
+    double d = std::numeric_limits<double>::infinity();
+    for (const geom::Plane& pl : hull.planes) d = std::min(d, pl.d - pl.n.dot(x));
+    return d;
+  };
+  geom::Vec3 lo = p.vertices.front(), hi = lo;
+  for (const geom::Vec3& v : p.vertices) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+  const double tol = yadeConvexityTolerance * (hi - lo).norm();
+  auto number = [](double x) {
+    std::ostringstream s;
+    s << std::setprecision(3) << x;
+    return s.str();
+  };
+  // Every vertex on the hull's boundary...
+  for (size_t k = 0; k < p.vertices.size(); ++k) {
+    const double d = depth(p.vertices[k]);
+    if (d > tol)
+      throw InputError(file, k < p.vertexLines.size() ? p.vertexLines[k] : p.line,
+                       poly + ": vertex " + std::to_string(k) + " lies " + number(d) +
+                           " inside the convex hull of the vertices: the grain is not convex (a grain is the convex "
+                           "hull of its vertices)");
+  }
+  // ...and every face in a supporting plane of the hull. With its vertices on the boundary of a convex
+  // body, a face is so exactly when the mean of its vertices is on the boundary too; this needs no face
+  // normal, which is unreliable for the tiny faces of rounded input.
+  for (size_t f = 0; f < p.faces.size(); ++f) {
+    geom::Vec3 c = geom::Vec3::Zero();
+    for (int k : p.faces[f]) c += p.vertices[k];
+    c /= static_cast<double>(p.faces[f].size());
+    const double d = depth(c);
+    if (d > tol)
+      throw InputError(file, f < p.faceLines.size() ? p.faceLines[f] : p.line,
+                       poly + ": the face is not on the convex hull of the vertices (its centre lies " + number(d) +
+                           " inside): the grain is not convex, or the face is not flat or lists the wrong vertices");
+  }
+  return hull;
 }
 
 YadePolyhedron fromPosed(int id, const geom::ConvexPolyhedron& shape, const geom::Pose& pose) {

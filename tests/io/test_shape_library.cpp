@@ -151,8 +151,16 @@ TEST(ShapeLibraryFile, ReaderErrorsNameTheLine) {
   const int f = lineOf(t, "faces") + 1;
   expectInputError(withLine(t, f, "3 0 1 999"), f, "out of range");
   expectInputError(withLine(t, f, "4 0 1 2"), f, "lists 3");
-  // A face replaced by another: some edge then has one face only.
-  expectInputError(withLine(t, f, "3 0 1 2"), lineOf(t, "faces"), "closed polyhedron");
+  // A face replaced by another: some edge then has one face only, reported on a face of grain 0.
+  try {
+    io::parseShapeLibrary(withLine(t, f, "3 0 1 2"), "lib.txt");
+    ADD_FAILURE() << "a face replaced by another was accepted";
+  } catch (const io::InputError& e) {
+    EXPECT_GT(e.line(), lineOf(t, "faces"));
+    EXPECT_LT(e.line(), lineOf(t, "grain 1"));
+    EXPECT_NE(std::string(e.what()).find("grain 0: edge "), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("the faces do not close the polyhedron"), std::string::npos) << e.what();
+  }
   const int g1 = lineOf(t, "grain 1");
   expectInputError(withLine(t, g1, "grain 5"), g1, "expected grain 1");
   // Truncated: the last lines missing.

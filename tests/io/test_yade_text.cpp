@@ -65,15 +65,16 @@ TEST(YadeText, MalformedInputNamesTheLine) {
   EXPECT_NE(errorOf("7 2 4\n").find("at least 4 vertices"), std::string::npos);
   EXPECT_NE(errorOf("7 4 4\n0 0 0\n1 0 0x\n").find("in.txt:3"), std::string::npos);
   // Flat polyhedron: parses, but is not a solid.
-  const auto flat = io::parseYadeText("3 4 4\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n0 1 2\n0 2 3\n0 3 1\n1 2 3\n", "in.txt");
+  const auto flat = io::parseYadeText("3 4 4\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n0 2 1\n0 1 3\n0 3 2\n1 2 3\n", "in.txt");
   try {
     io::toConvexPolyhedron(flat[0], "in.txt");
     FAIL() << "a flat polyhedron was accepted";
   } catch (const io::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("in.txt:1: polyhedron 3 is not a solid"), std::string::npos);
   }
-  EXPECT_NE(errorOf("").find(""), std::string::npos);  // empty file: no polyhedra, no error
-  EXPECT_TRUE(io::parseYadeText("# only comments\n", "x").empty());
+  // A file without polyhedra is refused: every use of the format needs at least one.
+  EXPECT_EQ(errorOf(""), "in.txt: no polyhedra (the file is empty or holds only comments)");
+  EXPECT_EQ(errorOf("# only comments\n"), "in.txt: no polyhedra (the file is empty or holds only comments)");
 }
 
 TEST(YadeText, WriteReadRoundTripIsExact) {

@@ -1,6 +1,7 @@
-// YADE's text-polyhedra format (utils "textPolyhedra" export): per polyhedron a line `id nvertices nfaces`,
-// then the vertices one per line (world coordinates), then the faces as vertex-index lists (from 0).
-// Lines starting with `#` are comments.
+// YADE's text-polyhedra format (yade.export.textPolyhedra / yade.ymport.textPolyhedra): per polyhedron a
+// line `id nvertices nfaces`, then the vertices one per line (world coordinates), then the faces as
+// vertex-index lists (from 0), all counter-clockwise (or all clockwise). Lines starting with `#` are
+// comments. Interoperation with YADE: docs/yade-interop.md.
 #pragma once
 
 #include "ballast/geom/polyhedron.hpp"
@@ -16,18 +17,30 @@ struct YadePolyhedron {
   std::vector<geom::Vec3> vertices;
   std::vector<std::vector<int>> faces;
   int line = 0;  // line of the header in the file it was read from (0 when built in memory)
+  std::vector<int> vertexLines, faceLines;  // line of each vertex and face (empty when built in memory)
 };
 
-// Throws InputError naming the file and line for malformed content: bad counts, missing or extra
-// numbers, non-finite coordinates, face indices out of range, faces with fewer than three vertices.
+// Throws InputError naming the file and line for malformed content: a file without polyhedra, bad
+// counts, missing or extra numbers, non-finite coordinates, face indices out of range, faces with fewer
+// than three vertices or a vertex listed twice, faces that do not close a surface (an edge not shared by
+// exactly two faces, two faces running an edge the same way: usually a wrong face count in the header),
+// and vertices on no face.
 std::vector<YadePolyhedron> readYadeText(const std::string& path);
 
 // Parses text already in memory; `name` is used in error messages.
 std::vector<YadePolyhedron> parseYadeText(const std::string& text, const std::string& name);
 
-// The convex hull of the polyhedron's vertices, with an InputError naming the file and line when the
-// vertices do not span a solid.
-geom::ConvexPolyhedron toConvexPolyhedron(const YadePolyhedron& p, const std::string& file);
+// Relative tolerance of the convexity check, times the diagonal of the polyhedron's bounding box: far
+// above the round-off of YADE's 9-digit output (faces of the shipped packing are planar to 2e-8), far
+// below any real dent.
+inline constexpr double yadeConvexityTolerance = 1e-6;
+
+// The convex hull of the polyhedron's vertices (`mergeTolerance` as in geom::convexHull). The listed
+// faces must describe that hull: an InputError naming the file and line when the vertices do not span a
+// solid, a vertex lies inside the hull, or a face is not flat or not on the hull (a non-convex grain),
+// all within yadeConvexityTolerance.
+geom::ConvexPolyhedron toConvexPolyhedron(const YadePolyhedron& p, const std::string& file,
+                                          double mergeTolerance = 1e-12);
 
 // From a posed convex polyhedron: vertices in world coordinates, its polygonal faces.
 YadePolyhedron fromPosed(int id, const geom::ConvexPolyhedron& shape, const geom::Pose& pose);
