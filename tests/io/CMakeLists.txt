@@ -21,3 +21,10 @@ gtest_discover_tests(io_scene_tests DISCOVERY_TIMEOUT 60)
 add_executable(io_snapshot_tests test_snapshot.cpp)
 target_link_libraries(io_snapshot_tests PRIVATE ballast::io ballast::solver ${VTK_LIBRARIES} GTest::gtest_main ballast_warnings)
 gtest_discover_tests(io_snapshot_tests DISCOVERY_TIMEOUT 60)
+
+# Broken input files for every reader (tests/io/corpus/): each must be an InputError naming file and line.
+add_executable(io_corpus_tests test_corpus.cpp)
+target_link_libraries(io_corpus_tests PRIVATE ballast::io GTest::gtest_main ballast_warnings)
+target_compile_definitions(io_corpus_tests PRIVATE BALLAST_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/corpus"
+                           BALLAST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+gtest_discover_tests(io_corpus_tests DISCOVERY_TIMEOUT 60)
