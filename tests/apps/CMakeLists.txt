@@ -23,3 +23,11 @@ add_test(NAME apps_shapes_cli
 add_test(NAME apps_run_cli
          COMMAND ${CMAKE_COMMAND} -DBALLAST=$<TARGET_FILE:ballast> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/run_cli
                  -DEXAMPLES=${PROJECT_SOURCE_DIR}/examples -P ${CMAKE_CURRENT_SOURCE_DIR}/test_run_cli.cmake)
+
+# The broken-file corpus through `ballast run` and `ballast intersect`: exit code 2, file and line, no output.
+add_executable(apps_corpus_tests test_corpus_cli.cpp)
+target_link_libraries(apps_corpus_tests PRIVATE GTest::gtest_main ballast_warnings)
+target_compile_definitions(apps_corpus_tests PRIVATE BALLAST_EXE="$<TARGET_FILE:ballast>"
+                           BALLAST_CORPUS_DIR="${PROJECT_SOURCE_DIR}/tests/io/corpus")
+add_dependencies(apps_corpus_tests ballast)
+gtest_discover_tests(apps_corpus_tests DISCOVERY_TIMEOUT 60)
