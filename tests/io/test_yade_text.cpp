@@ -3,8 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
+#include <sstream>
+#include <stdexcept>
 
 using namespace ballast;
 
@@ -107,5 +111,98 @@ TEST(Files, AtomicWriteLeavesNothingBehindOnFailure) {
   std::ifstream tmp(io::temporaryPathFor(path));
   EXPECT_FALSE(tmp.good());  // and no temporary is left
   EXPECT_THROW(io::writeFileAtomically("/nonexistent-dir/x.txt", [](std::ostream& o) { o << 1; }), io::OutputError);
+  std::remove(path.c_str());
+}
+
+namespace {
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// What YADE 2023.02's importer (yade.ymport.textPolyhedra) does with a file, step for step: lines whose
+// first word starts with '#' are skipped only where a header is expected, a header must have exactly 3
+// words, the next nvertices lines are taken as vertices (Python float()), the faces are skipped. A blank
+// line anywhere makes it fail (data[0] of an empty split), so this does too.
+std::vector<std::vector<geom::Vec3>> readLikeYade(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  auto words = [](const std::string& l) {
+    std::istringstream s(l);
+    std::vector<std::string> w;
+    for (std::string x; s >> x;) w.push_back(x);
+    return w;
+  };
+  std::vector<std::vector<geom::Vec3>> out;
+  for (size_t i = 0; i < lines.size();) {
+    const auto data = words(lines[i]);
+    if (data.empty()) throw std::runtime_error("YADE's importer fails on the blank line " + std::to_string(i + 1));
+    if (data[0][0] == '#') {
+      ++i;
+      continue;
+    }
+    if (data.size() != 3) throw std::runtime_error("YADE: 'Number of parameters in the first line is not 3'");
+    const size_t nv = std::stoul(data[1]), nf = std::stoul(data[2]);
+    std::vector<geom::Vec3> v;
+    for (size_t k = 0; k < nv; ++k) {
+      const auto c = words(lines.at(i + 1 + k));
+      v.emplace_back(std::stod(c.at(0)), std::stod(c.at(1)), std::stod(c.at(2)));
+    }
+    out.push_back(std::move(v));
+    i += 1 + nv + nf;
+  }
+  return out;
+}
+
+}  // namespace
+
+// A YADE file read, written and read again: the same ids, vertices (bit for bit) and face lists, and a
+// second write gives the same bytes.
+TEST(YadeText, ReadWriteReadKeepsEveryBit) {
+  const auto first = io::readYadeText(BALLAST_DATA_DIR "/yade-packing-241.txt");
+  const std::string a = ::testing::TempDir() + "/rt_a.txt", b = ::testing::TempDir() + "/rt_b.txt";
+  io::writeYadeText(a, first);
+  const auto second = io::readYadeText(a);
+  ASSERT_EQ(second.size(), first.size());
+  for (size_t i = 0; i < first.size(); ++i) {
+    EXPECT_EQ(second[i].id, first[i].id);
+    EXPECT_EQ(second[i].vertices, first[i].vertices) << "polyhedron " << i;
+    EXPECT_EQ(second[i].faces, first[i].faces) << "polyhedron " << i;
+  }
+  io::writeYadeText(b, second);
+  EXPECT_EQ(slurp(a), slurp(b));
+  std::remove(a.c_str());
+  std::remove(b.c_str());
+}
+
+// Grains as ballast holds them (principal frame + pose, awkward doubles) written in world coordinates:
+// read back bit for bit by ballast, and to the same doubles by YADE's importer (mimicked above).
+TEST(YadeText, PosedGrainsReadBackExactlyByBallastAndByYadesImporter) {
+  const auto packing = io::readYadeText(BALLAST_DATA_DIR "/yade-packing-241.txt");
+  std::vector<io::YadePolyhedron> out;
+  for (size_t i = 0; i < 20; ++i) {
+    const geom::PrincipalShape ps = geom::toPrincipalFrame(io::toConvexPolyhedron(packing[i], "packing", 1e-7));
+    out.push_back(io::fromPosed(static_cast<int>(100 + i), ps.shape, ps.placed));
+  }
+  const std::string path = ::testing::TempDir() + "/posed.txt";
+  io::writeYadeText(path, out);
+  const auto back = io::readYadeText(path);
+  const auto yade = readLikeYade(slurp(path));
+  ASSERT_EQ(back.size(), out.size());
+  ASSERT_EQ(yade.size(), out.size());
+  for (size_t i = 0; i < out.size(); ++i) {
+    EXPECT_EQ(back[i].id, out[i].id);
+    EXPECT_EQ(back[i].vertices, out[i].vertices);
+    EXPECT_EQ(back[i].faces, out[i].faces);
+    EXPECT_EQ(yade[i], out[i].vertices);
+    // World coordinates: within YADE's 9 digits of where YADE had them.
+    for (const geom::Vec3& v : out[i].vertices) {
+      double nearest = 1e300;
+      for (const geom::Vec3& w : packing[i].vertices) nearest = std::min(nearest, (v - w).norm());
+      EXPECT_LT(nearest, 1e-13);
+    }
+  }
   std::remove(path.c_str());
 }
