@@ -44,3 +44,11 @@ target_link_libraries(apps_plot_cli_tests PRIVATE ZLIB::ZLIB GTest::gtest_main b
 target_compile_definitions(apps_plot_cli_tests PRIVATE BALLAST_EXE="$<TARGET_FILE:ballast>")
 add_dependencies(apps_plot_cli_tests ballast)
 gtest_discover_tests(apps_plot_cli_tests DISCOVERY_TIMEOUT 60)
+
+# The broken-file corpus through `ballast run` and `ballast intersect`: exit code 2, file and line, no output.
+add_executable(apps_corpus_tests test_corpus_cli.cpp)
+target_link_libraries(apps_corpus_tests PRIVATE GTest::gtest_main ballast_warnings)
+target_compile_definitions(apps_corpus_tests PRIVATE BALLAST_EXE="$<TARGET_FILE:ballast>"
+                           BALLAST_CORPUS_DIR="${PROJECT_SOURCE_DIR}/tests/io/corpus")
+add_dependencies(apps_corpus_tests ballast)
+gtest_discover_tests(apps_corpus_tests DISCOVERY_TIMEOUT 60)

@@ -27,3 +27,10 @@ add_executable(io_checkpoint_tests test_checkpoint.cpp)
 target_link_libraries(io_checkpoint_tests PRIVATE ballast::io GTest::gtest_main ballast_warnings)
 target_compile_definitions(io_checkpoint_tests PRIVATE BALLAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(io_checkpoint_tests DISCOVERY_TIMEOUT 60)
+
+# Broken input files for every reader (tests/io/corpus/): each must be an InputError naming file and line.
+add_executable(io_corpus_tests test_corpus.cpp)
+target_link_libraries(io_corpus_tests PRIVATE ballast::io GTest::gtest_main ballast_warnings)
+target_compile_definitions(io_corpus_tests PRIVATE BALLAST_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/corpus"
+                           BALLAST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+gtest_discover_tests(io_corpus_tests DISCOVERY_TIMEOUT 60)
