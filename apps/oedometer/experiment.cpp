@@ -585,8 +585,9 @@ class Experiment {
         lastReport = Clock::now();
         const double rate = static_cast<double>(s.stepCount() - s0) / seconds(w0);
         const double left = stop.time > 0 ? (stop.time - (s.time() - p_.originTime)) / s.dt() / rate : 0.0;
-        log_.line(name + fmt(": t = %.4f s, %.0f steps/s, unbalanced %.3g, ETA <= %.0f s", s.time() - p_.originTime,
-                             rate, s.measures().unbalanced, left));
+        log_.line(name + fmt(": t = %.4f s, %.0f steps/s, unbalanced %.3g, kinetic energy %.3g J, energy balance %.3g J",
+                             s.time() - p_.originTime, rate, s.measures().unbalanced, s.energy().kinetic, s.energy().balance()) +
+                  fmt(", ETA <= %.0f s", left));
       }
       stopRequested = control_.interrupt && *control_.interrupt != 0;
       if (!control_.checkpoint.empty() &&

@@ -184,7 +184,7 @@ WallOverlap cylinderOverlap(const geom::ConvexPolyhedron& shape, const geom::Pos
       s.xx += sign * m.xx, s.xy += sign * m.xy, s.yy += sign * m.yy;
     }
   }
-  double vol = 0.0, mx = 0.0, my = 0.0, mz = 0.0;
+  double vol = 0.0, mx = 0.0, my = 0.0, mz = 0.0, terms = 0.0;
   for (int f : ws.touched) {
     const Vec3 n = rot * shape.planes[f].n;
     if (!(std::abs(n.z()) > kSteepFace)) continue;
@@ -196,6 +196,7 @@ WallOverlap cylinderOverlap(const geom::ConvexPolyhedron& shape, const geom::Pos
     const double lin = gx * s.mx + gy * s.my;                                          // int (gx x + gy y)
     const double quad = gx * gx * s.xx + 2.0 * gx * gy * s.xy + gy * gy * s.yy;          // int (gx x + gy y)^2
     vol += c0 * s.a + lin;
+    terms += std::abs(c0 * s.a) + std::abs(lin);
     mx += c0 * s.mx + gx * s.xx + gy * s.xy;
     my += c0 * s.my + gx * s.xy + gy * s.yy;
     mz += 0.5 * (c0 * c0 * s.a + 2.0 * c0 * lin + quad);
@@ -203,7 +204,24 @@ WallOverlap cylinderOverlap(const geom::ConvexPolyhedron& shape, const geom::Pos
   if (!(vol > 0.0)) return {};
   WallOverlap o;
   o.volume = vol;
-  const Vec3 cRel(mx / vol, my / vol, mz / vol);
+  Vec3 cRel(mx / vol, my / vol, mz / vol);
+  // The sums cancel down to `vol` from terms of size `terms` (a steep face: a large slope times a thin
+  // projected strip), and the first moments lose as many digits. For a sliver (vol below 1e-9 of the
+  // terms), or a centroid not even in the grain's bounding sphere, take the mean of the vertices
+  // outside weighted by how far out they are: the sliver lies within its depth of them. (Without this
+  // a 1e-7 m sliver once put the centroid 6e8 m away and its torque spun the grain up to 4000 rad/s.)
+  const Vec3 centre = rot * shape.center + (pose.t - origin);
+  if (!(vol > 1e-9 * terms) || !((cRel - centre).norm() <= shape.radius)) {
+    Vec3 sum = Vec3::Zero();
+    double weight = 0.0;
+    for (int i = 0; i < nv; ++i) {
+      if (!ws.outside[i]) continue;
+      const double out = std::hypot(w[i].x(), w[i].y()) - R;
+      sum += out * w[i];
+      weight += out;
+    }
+    cRel = sum / weight;  // weight > 0: some vertex is outside
+  }
   o.centroid = cRel + origin;
   const double rh = std::hypot(cRel.x(), cRel.y());
   o.normal = rh > 0.0 ? Vec3(-cRel.x() / rh, -cRel.y() / rh, 0.0) : Vec3(-1.0, 0.0, 0.0);

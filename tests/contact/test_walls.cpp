@@ -331,5 +331,43 @@ TEST(CylinderWall, InvariantUnderRotationAboutTheAxisForManyGrains) {
   std::printf("cylinder overlap under rotation about the axis: max relative change %.1f eps R / depth\n", worst);
 }
 
+
+// A grain that only just pokes out (a vertex 1e-12 to 1e-7 m beyond the wall: the stiff oedometer's
+// resting contacts) at any orientation: the centroid of the sliver stays at the poking vertex, not
+// wherever the cancellation of the first moments put it (once 6e8 m away, a torque of 4e5 N m that
+// spun a grain up to 4000 rad/s and blew the deposition apart).
+TEST(CylinderWall, SliverOverlapsKeepTheirCentroidAtTheGrain) {
+  std::mt19937_64 rng(99);
+  std::uniform_real_distribution<double> angle(0.0, 2.0 * std::numbers::pi);
+  const double R = 0.15;
+  WallWorkspace ws;
+  double worst = 0.0;
+  int count = 0;
+  for (int k = 0; k < 300; ++k) {
+    const auto g = paperGrain(rng);
+    const geom::Quat q = test::randomRotation(rng);
+    for (double depth : {1e-7, 1e-9, 1e-10, 1e-11, 1e-12}) {
+      const geom::Pose pose = pressedAgainst(g, q, angle(rng), 0.05, R, depth);
+      const WallOverlap o = cylinderOverlap(g, pose, Wall::cylinder(Vec3::Zero(), R), ws);
+      if (!(o.volume > 0.0)) continue;
+      ++count;
+      // The deepest vertex: the sliver lies within `depth` of it (and within the grain).
+      Vec3 deepest = Vec3::Zero();
+      double far = -1.0;
+      for (const Vec3& v : g.vertices) {
+        const Vec3 w = pose.apply(v);
+        if (w.head<2>().norm() > far) far = w.head<2>().norm(), deepest = w;
+      }
+      const double d = (o.centroid - deepest).norm();
+      worst = std::max(worst, d);
+      ASSERT_LT(d, 1e-3) << "grain " << k << " depth " << depth << ": centroid " << o.centroid.transpose();
+      EXPECT_NEAR(o.normal.norm(), 1.0, 1e-12);
+      EXPECT_LT(o.normal.dot(Vec3(deepest.x(), deepest.y(), 0).normalized()), -0.99);
+    }
+  }
+  EXPECT_GT(count, 1000);
+  std::printf("sliver overlaps: %d, centroid at most %.2e m from the deepest vertex\n", count, worst);
+}
+
 }  // namespace
 }  // namespace ballast::contact
