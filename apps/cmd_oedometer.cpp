@@ -17,8 +17,9 @@ void addOedometerCommand(CLI::App& app, int& exitCode) {
       "The paper's large oedometer test: ~400 Voronoi grains placed in a 300 mm steel cylinder, free fall under\n"
       "5 g with friction 0.1 rad, trim at 0.18 m, steel plate with 250 N, settling, then a half-sine load up to\n"
       "1.5 MN and back over 0.5 s. Writes load_displacement.csv (t, F, u), stress_volume.csv (t, sigma, V/V0),\n"
-      "summary.json, config.toml (the effective parameters), oedometer.log and VTU/PVD snapshots (start of\n"
-      "loading, maximum load, after unloading) into --out. The configuration is checked before any work starts;\n"
+      "summary.json, config.toml (the effective parameters), oedometer.log, the paper's Fig. 4 and 5 as\n"
+      "fig4_load_displacement.png and fig5_stress_volume.png, and VTU/PVD snapshots (start of loading, maximum\n"
+      "load, after unloading) into --out. The configuration is checked before any work starts;\n"
       "bad values exit with code 2. SIGINT or SIGTERM writes OUT/restart.ckpt and stops (exit code 128 + signal);\n"
       "--restart continues from it with the same bits.");
   struct Options {

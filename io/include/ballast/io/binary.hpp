@@ -68,7 +68,7 @@ class BinaryReader {
     const auto n = get<std::uint64_t>(what);
     if (n > (bytes_.size() - pos_) / (sizeof(T) ? sizeof(T) : 1)) fail(what, "count exceeds the file");
     std::vector<T> v(n);
-    std::memcpy(v.data(), bytes_.data() + pos_, n * sizeof(T));
+    if (n > 0) std::memcpy(v.data(), bytes_.data() + pos_, n * sizeof(T));  // an empty vector's data() may be null
     pos_ += n * sizeof(T);
     return v;
   }
