@@ -32,7 +32,9 @@ void addOedometerCommand(CLI::App& app, int& exitCode) {
   auto o = std::make_shared<Options>();
   cmd->add_option("--preset", o->preset, "soft (kn 1.5e11, dt 4.3e-6 s), medium (1.5e12, 1.36e-6 s), stiff (1.5e13, 4.3e-7 s)")
       ->check(CLI::IsMember({"soft", "medium", "stiff"}));
-  cmd->add_option("--config", o->config, "TOML file overriding any parameter (keys in docs/oedometer.md)");
+  cmd->add_option("--config", o->config,
+                  "TOML file overriding any parameter (keys in docs/oedometer.md); with --restart, overriding the\n"
+                  "checkpoint's parameters from the restart on (the run then differs from an uninterrupted one)");
   cmd->add_option("--seed", o->seed, "seed of the grain shapes and their placement");
   cmd->add_option("--threads", o->threads, "worker threads (the results do not depend on it)")->check(CLI::Range(1, 256));
   cmd->add_option("--grains", o->grains, "grains to place (default 400, as the paper)")->check(CLI::PositiveNumber);
@@ -49,12 +51,12 @@ void addOedometerCommand(CLI::App& app, int& exitCode) {
       OedometerResult r;
       installInterruptHandlers();
       if (!o->restart.empty()) {
-        for (const char* opt : {"--preset", "--config", "--seed", "--grains"})
+        for (const char* opt : {"--preset", "--seed", "--grains"})
           if (cmd->count(opt))
             throw io::InputError("command line", 0, std::string(opt) + ": the parameters of a restarted run come from its checkpoint");
         const std::string out = cmd->count("--out") ? o->out : std::string();
         control.checkpoint = o->checkpoint.file.empty() ? o->restart : o->checkpoint.file;
-        r = resumeOedometer(o->restart, out, cmd->count("--threads") ? o->threads : 0, stderr, control);
+        r = resumeOedometer(o->restart, out, cmd->count("--threads") ? o->threads : 0, stderr, control, o->config);
       } else {
         applyPreset(c, o->preset);
         if (!o->config.empty()) loadConfig(c, o->config);

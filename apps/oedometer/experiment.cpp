@@ -480,6 +480,7 @@ class Experiment {
         << ",\n  \"residual_displacement\": " << res_.residualDisplacement
         << ",\n  \"unloading_stiffness\": " << res_.unloadingStiffness << ",\n  \"steps\": " << res_.steps
         << ",\n  \"wall_seconds\": " << res_.wallSeconds << ",\n  \"restarted\": " << (restarted_ ? "true" : "false")
+        << ",\n  \"overridden_on_restart_by\": \"" << overrides_ << "\""
         << ",\n  \"phases\": [";
       for (size_t i = 0; i < res_.phases.size(); ++i) {
         const PhaseSummary& ph = res_.phases[i];
@@ -512,7 +513,11 @@ class Experiment {
     return res_;
   }
 
-  void markRestarted() { restarted_ = true; }
+  void markRestarted(const std::string& overrides) {
+    restarted_ = true;
+    overrides_ = overrides;
+    if (!overrides.empty()) log_.line("parameters from here on overridden by " + overrides + " (the run now differs from an uninterrupted one)");
+  }
 
  private:
   solver::Material ballast(double friction) const {
@@ -643,6 +648,7 @@ class Experiment {
   OedometerResult res_;
   Progress p_;
   bool resuming_ = false, restarted_ = false;
+  std::string overrides_;
   solver::StageTimes phaseTimesBefore_;  // of the phase under way, before a restart
   Clock::time_point started_ = Clock::now(), lastCheckpoint_ = Clock::now();
 };
@@ -658,7 +664,7 @@ OedometerResult runOedometer(const OedometerConfig& c, const std::string& outDir
 }
 
 OedometerResult resumeOedometer(const std::string& checkpoint, const std::string& outDir, int threads,
-                                std::FILE* progress, const OedometerControl& control) {
+                                std::FILE* progress, const OedometerControl& control, const std::string& overrides) {
   io::Checkpoint ck = io::readCheckpoint(checkpoint);
   if (ck.runner != "oedometer")
     throw io::InputError(checkpoint, 0, "written by 'ballast " + ck.runner + "', not by 'ballast oedometer'; continue it with 'ballast " +
@@ -667,6 +673,10 @@ OedometerResult resumeOedometer(const std::string& checkpoint, const std::string
   OedometerConfig c;
   loadConfigText(c, r.getString("config"), checkpoint + " (config)");
   const std::string originalOut = r.getString("output folder");
+  if (!overrides.empty()) {
+    loadConfig(c, overrides);
+    validate(c, overrides);
+  }
   if (threads > 0) c.threads = threads;
   const std::string out = outDir.empty() ? originalOut : outDir;
   std::error_code ec;
@@ -674,7 +684,7 @@ OedometerResult resumeOedometer(const std::string& checkpoint, const std::string
   if (ec) throw io::OutputError("cannot create " + out + ": " + ec.message());
   Experiment e(c, out, progress, control, true);
   e.resume(io::restoreSimulation(ck, c.threads), r);
-  e.markRestarted();
+  e.markRestarted(overrides);
   if (!e.run()) return e.interrupted();
   return e.finish();
 }

@@ -121,8 +121,12 @@ OedometerResult runOedometer(const OedometerConfig& c, const std::string& outDir
 
 // Continues a run from a checkpoint written by runOedometer, with the same bits as a run that was not
 // interrupted; its config and run folder come from the checkpoint (`outDir` non-empty overrides the
-// folder, `threads` > 0 the thread count). InputError for a foreign, broken or other-version file.
+// folder, `threads` > 0 the thread count). `overrides` non-empty: a TOML config whose keys replace the
+// checkpoint's from the next step on (e.g. a stop criterion a phase does not reach); the run then
+// differs from an uninterrupted one, and its summary says so. InputError for a foreign, broken or
+// other-version file.
 OedometerResult resumeOedometer(const std::string& checkpoint, const std::string& outDir, int threads,
-                                std::FILE* progress, const OedometerControl& control = {});
+                                std::FILE* progress, const OedometerControl& control = {},
+                                const std::string& overrides = {});
 
 }  // namespace ballast::apps

@@ -131,6 +131,31 @@ TEST(RestartCli, OedometerInterruptedThreeTimesEndsWithTheSameBits) {
   EXPECT_NE(fullLog.find("done: peak u"), std::string::npos);
 }
 
+TEST(RestartCli, OedometerRestartWithOverridesSaysSo) {
+  const std::string dir = work("override");
+  const std::string cfg = dir + "/mini.toml";
+  std::ofstream(cfg) << "grains = 12\nfill_height = 0.25\ntrim_height = 0.1\n"
+                        "deposition_min_time = 0.005\ndeposition_max_time = 0.01\n"
+                        "settle_min_time = 0.001\nsettle_max_time = 0.002\n"
+                        "load_duration = 0.004\nrecord_points = 100\npeak_force = 2000.0\n";
+  const std::string out = dir + "/run";
+  auto [code, log] = interruptWhen({"oedometer", "--config", cfg, "--out", out, "--seed", "5", "--checkpoint-every", "500"},
+                                   out + "/restart.ckpt", dir + "/cut.log");
+  ASSERT_EQ(code, 128 + SIGTERM) << log;
+  const std::string over = dir + "/looser.toml";
+  std::ofstream(over) << "unbalanced = 0.5\nsettle_max_time = 0.0015\n";
+  auto r = runBallast("oedometer --restart " + out + "/restart.ckpt --config " + over);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("parameters from here on overridden by " + over), std::string::npos) << r.out;
+  const std::string summary = readFile(out + "/summary.json");
+  EXPECT_NE(summary.find("\"overridden_on_restart_by\": \"" + over + "\""), std::string::npos) << summary;
+  // A bad override is refused before the run goes on, naming its file.
+  std::ofstream(dir + "/bad.toml") << "damping = 3.0\n";
+  r = runBallast("oedometer --restart " + out + "/restart.ckpt --config " + dir + "/bad.toml");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("bad.toml: damping: must be in [0, 1)"), std::string::npos) << r.out;
+}
+
 TEST(RestartCli, BrokenOrForeignCheckpointsAreRefused) {
   const std::string dir = work("broken");
   std::ofstream(dir + "/junk.ckpt") << "not a checkpoint at all";
