@@ -77,9 +77,11 @@ std::string fmt(const char* f, double a, double b = 0, double c = 0, double d = 
 }  // namespace
 
 void applyPreset(OedometerConfig& c, const std::string& preset) {
-  if (preset == "soft") c.ballastKn = 1.5e11, c.dt = 4.3e-6;
-  else if (preset == "medium") c.ballastKn = 1.5e12, c.dt = 1.36e-6;
-  else if (preset == "stiff") c.ballastKn = 1.5e13, c.dt = 4.3e-7;
+  // The stiff heap's unbalanced-force ratio levels off at 0.014-0.026 (force fluctuations grow with
+  // the stiffness at equal kinetic energy): 0.01 would never end its deposition.
+  if (preset == "soft") c.ballastKn = 1.5e11, c.dt = 4.3e-6, c.unbalanced = 0.01;
+  else if (preset == "medium") c.ballastKn = 1.5e12, c.dt = 1.36e-6, c.unbalanced = 0.01;
+  else if (preset == "stiff") c.ballastKn = 1.5e13, c.dt = 4.3e-7, c.unbalanced = 0.02;
   else throw std::invalid_argument("unknown preset '" + preset + "' (soft, medium, stiff)");
   c.preset = preset;
 }

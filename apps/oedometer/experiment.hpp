@@ -58,8 +58,9 @@ struct OedometerConfig {
   int snapshotEvery = 0;        // > 0: also a VTU snapshot every N steps
 };
 
-// The preset's stiffness and time step: soft 1.5e11 N/m^3 and 4.3e-6 s, medium 1.5e12 and 1.36e-6 s,
-// stiff 1.5e13 and 4.3e-7 s. Throws std::invalid_argument for another name.
+// The preset's stiffness, time step and "low unbalanced force": soft 1.5e11 N/m^3, 4.3e-6 s, 0.01;
+// medium 1.5e12, 1.36e-6 s, 0.01; stiff 1.5e13, 4.3e-7 s, 0.02. Throws std::invalid_argument for
+// another name.
 void applyPreset(OedometerConfig& c, const std::string& preset);
 
 // Reads a TOML config over `c` (keys in docs/oedometer.md); unknown keys, wrong types and impossible
