@@ -3,6 +3,34 @@
 #include <chrono>
 
 namespace ballast::contact {
+namespace {
+
+inline void cpuPause() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#elif defined(__aarch64__)
+  asm volatile("yield");
+#endif
+}
+
+// Spins until `done()` or ~`micros` have passed; true when done.
+template <class Done>
+bool spinFor(Done&& done, int micros) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::microseconds(micros);
+  for (;;) {
+    for (int i = 0; i < 64; ++i) {
+      if (done()) return true;
+      cpuPause();
+    }
+    if (std::chrono::steady_clock::now() >= until) return done();
+  }
+}
+
+// How long a waiting thread spins before it sleeps: a step's regions are microseconds apart, so a
+// worker rarely sleeps within a step; between steps (output, observers) it does.
+constexpr int kSpinMicros = 200;
+
+}  // namespace
 
 WorkerPool::WorkerPool(int threads) {
   const int extra = threads > 1 ? threads - 1 : 0;
@@ -11,48 +39,34 @@ WorkerPool::WorkerPool(int threads) {
 }
 
 WorkerPool::~WorkerPool() {
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    stop_ = true;
-    generation_.fetch_add(1, std::memory_order_release);
-  }
-  wake_.notify_all();
+  stop_ = true;
+  generation_.fetch_add(1, std::memory_order_release);
+  generation_.notify_all();
   for (std::thread& t : threads_) t.join();
 }
 
 void WorkerPool::dispatch(Task task, void* context) {
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    task_ = task;
-    context_ = context;
-    pending_.store(static_cast<int>(threads_.size()), std::memory_order_relaxed);
-    generation_.fetch_add(1, std::memory_order_release);
-  }
-  wake_.notify_all();
+  task_ = task;
+  context_ = context;
+  pending_.store(static_cast<int>(threads_.size()), std::memory_order_relaxed);
+  generation_.fetch_add(1, std::memory_order_release);
+  generation_.notify_all();
   task(context, 0);
-  // The parallel regions of a step are short and close together: spin (yielding) rather than sleep.
-  while (pending_.load(std::memory_order_acquire) != 0) std::this_thread::yield();
+  if (!spinFor([&] { return pending_.load(std::memory_order_acquire) == 0; }, kSpinMicros)) {
+    for (int p = pending_.load(std::memory_order_acquire); p != 0; p = pending_.load(std::memory_order_acquire))
+      pending_.wait(p, std::memory_order_acquire);
+  }
 }
 
 void WorkerPool::workerLoop(int worker) {
-  std::uint64_t seen = 0;
+  std::uint32_t seen = 0;
   for (;;) {
-    // Spin a little before blocking: the next region of the same step usually starts within microseconds.
-    const auto until = std::chrono::steady_clock::now() + std::chrono::microseconds(200);
-    while (generation_.load(std::memory_order_acquire) == seen && std::chrono::steady_clock::now() < until)
-      std::this_thread::yield();
-    Task task = nullptr;
-    void* context = nullptr;
-    {
-      std::unique_lock<std::mutex> lock(mutex_);
-      wake_.wait(lock, [&] { return generation_.load(std::memory_order_relaxed) != seen; });
-      seen = generation_.load(std::memory_order_relaxed);
-      if (stop_) return;
-      task = task_;
-      context = context_;
-    }
-    task(context, worker);
-    pending_.fetch_sub(1, std::memory_order_acq_rel);
+    if (!spinFor([&] { return generation_.load(std::memory_order_acquire) != seen; }, kSpinMicros))
+      generation_.wait(seen, std::memory_order_acquire);
+    seen = generation_.load(std::memory_order_acquire);
+    if (stop_) return;
+    task_(context_, worker);
+    if (pending_.fetch_sub(1, std::memory_order_acq_rel) == 1) pending_.notify_one();
   }
 }
 

@@ -2,12 +2,14 @@
 // workers round-robin, so which worker runs an item never changes for a given thread count, and every
 // result is written to a per-item slot — the bits never depend on the thread count or on timing. The
 // caller's thread is worker 0. `run` allocates nothing and never throws.
+// Waiting is a short busy spin with the CPU's pause hint (the regions of one step follow each other
+// within microseconds), then a futex wait (std::atomic::wait). No sched_yield: a thread that yields
+// hands its core to any other runnable process for a whole scheduler tick, which stalled every region
+// of a step when the machine had other work (even at nice 19).
 #pragma once
 
 #include <atomic>
-#include <condition_variable>
 #include <cstdint>
-#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -60,13 +62,11 @@ class WorkerPool {
   void workerLoop(int worker);
 
   std::vector<std::thread> threads_;
-  std::mutex mutex_;
-  std::condition_variable wake_;
-  Task task_ = nullptr;
+  Task task_ = nullptr;      // written before generation_ is bumped (release), read after (acquire)
   void* context_ = nullptr;
-  std::atomic<std::uint64_t> generation_{0};
-  std::atomic<int> pending_{0};
   bool stop_ = false;
+  std::atomic<std::uint32_t> generation_{0};
+  std::atomic<int> pending_{0};
 };
 
 }  // namespace ballast::contact
