@@ -23,7 +23,7 @@ one() {  # preset seed
   if [ -f "$dir/summary.json" ]; then echo "$dir: done"; return 0; fi
   if [ -f "$dir/restart.ckpt" ]; then
     echo "$dir: continuing from its checkpoint"
-    "$ballast" oedometer --restart "$dir/restart.ckpt" --threads "$threads" 2>> "$dir.stderr"
+    "$ballast" oedometer --restart "$dir/restart.ckpt" --out "$dir" --threads "$threads" 2>> "$dir.stderr"
   else
     echo "$dir: starting"
     "$ballast" oedometer --preset "$1" --seed "$2" --threads "$threads" --out "$dir" 2> "$dir.stderr"
