@@ -5,6 +5,8 @@ set -euo pipefail
 
 # libcairo2-dev draws the figures (ballast::plot); fonts-dejavu-core is the face its text is set in:
 # fontconfig would pull some font in anyway, this one is what the tests were made with.
+# pybind11-dev, python3-dev, python3-numpy and python3-pytest build and test the Python module
+# (docs/python.md) for Debian's /usr/bin/python3; matplotlib stays optional (the examples skip plots).
 packages=(
   cmake ninja-build g++ pkg-config
   libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev
@@ -13,6 +15,7 @@ packages=(
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev zlib1g-dev
   libcairo2-dev fonts-dejavu-core
+  pybind11-dev python3-dev python3-numpy python3-pytest
 )
 
 missing=()
