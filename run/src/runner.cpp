@@ -1,5 +1,7 @@
 #include "ballast/run/runner.hpp"
 
+#include "ballast/run/session.hpp"
+
 #include "ballast/base/files.hpp"
 #include "ballast/io/yade_text.hpp"
 #include "ballast/run/build.hpp"
@@ -14,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <memory>
 
 namespace ballast::run {
@@ -84,20 +87,33 @@ struct SceneSource {
   SceneOverrides overrides;
 };
 
+// Whether the stop of a stage is met now, without a step: the tests of solver::Simulation::run, in its
+// order, so that a stage paused right at its stop ends in the call that made its last step.
+std::optional<solver::StopReason> stopMet(const solver::StopCondition& stop, const solver::Simulation& sim) {
+  const std::int64_t done = sim.stepCount() - stop.originStep;
+  if (stop.steps > 0 && done >= stop.steps) return solver::StopReason::Steps;
+  if (stop.time > 0.0 && sim.time() - stop.originTime >= stop.time * (1.0 - 1e-12)) return solver::StopReason::Time;
+  if (stop.unbalanced > 0.0 && done > 0 && done >= stop.minSteps && sim.measures().unbalanced < stop.unbalanced)
+    return solver::StopReason::Unbalanced;
+  return std::nullopt;
+}
+
+}  // namespace
+
+// The stage machine behind Session (and so behind runScene and restartRun): it owns the scene, the
+// simulation, the log, the history and the snapshots; a stage begins as soon as the one before it ends.
 class Runner {
  public:
-  Runner(const Scene& scene, std::unique_ptr<solver::Simulation> sim, std::string outDir, const RunControl& control)
-      : scene_(scene), sim_(std::move(sim)), out_(std::move(outDir)), control_(control), report_(makeReport(scene)) {}
+  Runner(Scene scene, std::unique_ptr<solver::Simulation> sim, std::string outDir, const RunControl& control,
+         std::unique_ptr<Log> log)
+      : scene_(std::move(scene)), sim_(std::move(sim)), out_(std::move(outDir)), control_(control),
+        report_(makeReport(scene_)), log_(std::move(log)) {}
 
   // A fresh run: the placement reports of the build.
-  void start(std::vector<FillReport> fills, Log& log) {
-    fills_ = std::move(fills);
-    log_ = &log;
-  }
+  void start(std::vector<FillReport> fills) { fills_ = std::move(fills); }
 
   // A restarted run: the runner's state from a checkpoint.
-  void resume(ByteReader& r, Log& log, const std::string& overriddenBy) {
-    log_ = &log;
+  void resume(ByteReader& r, const std::string& overriddenBy) {
     stage_ = r.get<std::int32_t>("stage");
     if (stage_ < 0 || stage_ >= static_cast<int>(scene_.stages.size())) r.fail("stage", "not a stage of the scene");
     // The walls present must be those that entered up to the stage under way.
@@ -145,46 +161,82 @@ class Runner {
     restarted_ = true;
   }
 
-  RunSummary run() {
-    const auto t0 = Clock::now();
-    started_ = t0;
-    lastCheckpoint_ = t0;
-    RunSummary summary;
-    summary.outDir = out_;
-    History history = resuming_ ? History(scene_.output.columns, historyText_) : History(scene_.output.columns);
-    history_ = &history;
-    SnapshotSeries series(out_, scene_.output.vtuPrefix);
-    series_ = &series;
+  // Opens the history and the snapshots; a fresh run then begins its first stage (a resumed stage made
+  // its changes before the checkpoint, and its counts run from where it began).
+  void open() {
+    started_ = Clock::now();
+    lastCheckpoint_ = started_;
+    lastReport_ = started_;
+    if (resuming_) history_.emplace(scene_.output.columns, std::move(historyText_));
+    else history_.emplace(scene_.output.columns);
+    series_.emplace(out_, scene_.output.vtuPrefix);
     if (resuming_) {
-      series.resume(snapshotTimes_, drawing_);
+      series_->resume(snapshotTimes_, drawing_);
       log_->line(format("resumed at step %lld, t = %.6g s, in stage %d '%s' (%d thread(s))",
                         static_cast<long long>(sim_->stepCount()), sim_->time(), stage_, scene_.stages[stage_].name.c_str(),
                         sim_->options().threads));
       if (replacedNow_)
         log_->line("scene from here on replaced by " + overriddenBy_ + " (the run now differs from an uninterrupted one)");
-    } else if (scene_.output.vtuEvery > 0) {
-      series.write(*sim_);  // the start, before the first stage's changes
+    } else {
+      if (scene_.output.vtuEvery > 0) series_->write(*sim_);  // the start, before the first stage's changes
+      beginStage(stage_);
     }
-    const int first = stage_;
-    for (int k = first; k < static_cast<int>(scene_.stages.size()); ++k) {
-      stage_ = k;
-      // A stage resumed from a checkpoint made its changes before; its counts run from where it began.
-      if (!(resuming_ && k == first)) beginStage(k);
-      const solver::StopReason reason = runStage(k, summary);
-      if (reason == solver::StopReason::Observer) {
-        summary.interrupted = true;
-        flushHistory();
-        log_->line(format("interrupted at step %lld, t = %.6g s%s", static_cast<long long>(sim_->stepCount()), sim_->time(),
-                          control_.checkpoint.empty() ? "" : "; checkpoint written"));
-        break;
-      }
-      endStage(k, reason);
+  }
+
+  // Up to `maxSteps` steps of the stage under way. When the stage meets its stop it ends and the next
+  // one begins; the end of the last finishes the run. Returns the steps made.
+  std::int64_t advance(std::int64_t maxSteps) {
+    if (finished_run_ || interrupted_) return 0;
+    const std::int64_t s0 = sim_->stepCount();
+    bool paused = false;
+    solver::StopReason reason = runStage(stage_, maxSteps, paused);
+    if (reason == solver::StopReason::Observer && !paused) {
+      interrupted_ = true;
+      flushHistory();
+      log_->line(format("interrupted at step %lld, t = %.6g s%s", static_cast<long long>(sim_->stepCount()), sim_->time(),
+                        control_.checkpoint.empty() ? "" : "; checkpoint written"));
+      return sim_->stepCount() - s0;
     }
+    if (paused) {
+      const auto met = stopMet(stageStop(stage_), *sim_);
+      if (!met) return sim_->stepCount() - s0;
+      reason = *met;
+    }
+    endStage(stage_, reason);
+    if (stage_ + 1 < static_cast<int>(scene_.stages.size())) {
+      beginStage(++stage_);
+    } else {
+      finish();
+      finished_run_ = true;
+    }
+    return sim_->stepCount() - s0;
+  }
+
+  bool finished() const { return finished_run_; }
+  bool interrupted() const { return interrupted_; }
+  int stage() const { return stage_; }
+  const Scene& scene() const { return scene_; }
+  const std::string& outDir() const { return out_; }
+  solver::Simulation& simulation() { return *sim_; }
+  const std::vector<StageRecord>& stages() const { return finished_; }
+  const std::string& historyText() const { return history_->text(); }
+
+  void flushHistory() {
+    if (!scene_.output.history.empty()) history_->write(out_ + "/" + scene_.output.history);
+  }
+
+  // A checkpoint of the state between two steps.
+  void writeCheckpointNow(const std::string& path) { checkpoint(path, stageWallBefore_, stageTimesBefore_, history_->text()); }
+
+  RunSummary release() {
+    RunSummary summary;
+    summary.outDir = out_;
     summary.steps = sim_->stepCount();
     summary.time = sim_->time();
     summary.stages = finished_;
-    if (!summary.interrupted) finish();
-    summary.wallSeconds = secondsSince(t0);
+    summary.interrupted = interrupted_;
+    summary.checkpoints = checkpoints_;
+    summary.wallSeconds = secondsSince(started_);
     summary.sim = std::move(sim_);
     return summary;
   }
@@ -198,10 +250,6 @@ class Runner {
   RunView view() const {
     return {scene_, *sim_, out_, stage_, origin_.time, finished_, fills_, wallBefore_ + secondsSince(started_), restarted_,
             overriddenBy_, logFn_};
-  }
-
-  void flushHistory() {
-    if (!scene_.output.history.empty()) history_->write(out_ + "/" + scene_.output.history);
   }
 
   void snapshot() {
@@ -258,17 +306,24 @@ class Runner {
     if (st.snapshotStart) snapshot();
   }
 
-  solver::StopReason runStage(int k, RunSummary& summary) {
+  // The stop of stage k, its counts from where it began.
+  solver::StopCondition stageStop(int k) const {
     const SceneStage& st = scene_.stages[k];
     solver::StopCondition stop = st.stop;
     stop.originStep = origin_.step;
     stop.originTime = origin_.time;
     if (st.minTime) stop.minSteps = static_cast<std::int64_t>(*st.minTime / sim_->dt());
+    return stop;
+  }
+
+  // Runs stage k to its stop, an interrupt, or `maxSteps` steps (then `paused`, reason Observer).
+  solver::StopReason runStage(int k, std::int64_t maxSteps, bool& paused) {
+    const SceneStage& st = scene_.stages[k];
+    const solver::StopCondition stop = stageStop(k);
     const int every = scene_.output.every;
     const solver::StageTimes times0 = sim_->totalTimes();
     const auto w0 = Clock::now();
     const std::int64_t s0 = sim_->stepCount();
-    auto lastReport = Clock::now();
     const solver::StopReason reason = sim_->run(stop, [&](const solver::Simulation& s) {
       if (s.stepCount() % every == 0) history_->record(s, k);
       if (report_) report_->afterStep(view());
@@ -280,8 +335,8 @@ class Runner {
         ++nextSnapshotTime_;
       }
       if (shot) snapshot();
-      if (secondsSince(lastReport) > 2.0) {
-        lastReport = Clock::now();
+      if (secondsSince(lastReport_) > 2.0) {
+        lastReport_ = Clock::now();
         const double rate = static_cast<double>(s.stepCount() - s0) / secondsSince(w0);
         std::string line = format("%s: t = %.4f s, %.0f steps/s, unbalanced %.3g, kinetic energy %.3g J, energy balance %.3g J",
                                   st.name.c_str(), t, rate, s.measures().unbalanced, s.energy().kinetic, s.energy().balance());
@@ -292,13 +347,19 @@ class Runner {
       if (!control_.checkpoint.empty() &&
           (interrupted || (control_.checkpointEvery > 0 && s.stepCount() % control_.checkpointEvery == 0) ||
            (control_.checkpointMinutes > 0.0 && secondsSince(lastCheckpoint_) >= 60.0 * control_.checkpointMinutes))) {
-        checkpoint(stageWallBefore_ + secondsSince(w0), stageTimesBefore_ + (s.totalTimes() - times0), history_->text());
-        ++summary.checkpoints;
+        checkpoint(control_.checkpoint, stageWallBefore_ + secondsSince(w0), stageTimesBefore_ + (s.totalTimes() - times0),
+                   history_->text());
+        ++checkpoints_;
       }
-      return !interrupted;
+      if (interrupted) return false;
+      paused = s.stepCount() - s0 >= maxSteps;
+      return !paused;
     });
+    // A stage run in several calls adds up its wall time and stage times.
     stageWall_ = stageWallBefore_ + secondsSince(w0);
     stageTimes_ = stageTimesBefore_ + (sim_->totalTimes() - times0);
+    stageWallBefore_ = stageWall_;
+    stageTimesBefore_ = stageTimes_;
     return reason;
   }
 
@@ -357,7 +418,7 @@ class Runner {
     log_->line(line + ")");
   }
 
-  void checkpoint(double stageWall, const solver::StageTimes& stageTimes, const std::string& history) {
+  void checkpoint(const std::string& path, double stageWall, const solver::StageTimes& stageTimes, const std::string& history) {
     ByteWriter w;
     w.putString(scene_.text);
     w.putString(scene_.file);
@@ -393,19 +454,19 @@ class Runner {
     w.putString(overriddenBy_);
     w.putBool(report_ != nullptr);
     if (report_) report_->saveState(w);
-    writeCheckpoint(control_.checkpoint, control_.command, *sim_, w);
+    writeCheckpoint(path, control_.command, *sim_, w);
     lastCheckpoint_ = Clock::now();
   }
 
-  const Scene& scene_;
+  Scene scene_;
   std::unique_ptr<solver::Simulation> sim_;
   std::string out_;
   RunControl control_;
   std::unique_ptr<Report> report_;
-  Log* log_ = nullptr;
+  std::unique_ptr<Log> log_;
   std::function<void(const std::string&)> logFn_ = [this](const std::string& s) { log_->line(s); };
-  History* history_ = nullptr;
-  SnapshotSeries* series_ = nullptr;
+  std::optional<History> history_;
+  std::optional<SnapshotSeries> series_;
   std::vector<FillReport> fills_;
   std::vector<StageRecord> finished_;
   int stage_ = 0;
@@ -419,8 +480,12 @@ class Runner {
   double wallBefore_ = 0.0;
   std::string overriddenBy_;
   bool resuming_ = false, restarted_ = false, replacedNow_ = false;  // replaced: by this restart
-  Clock::time_point started_ = Clock::now(), lastCheckpoint_ = Clock::now();
+  bool finished_run_ = false, interrupted_ = false;
+  int checkpoints_ = 0;  // written by this process
+  Clock::time_point started_ = Clock::now(), lastCheckpoint_ = Clock::now(), lastReport_ = Clock::now();
 };
+
+namespace {
 
 void prepareFolder(const std::string& out, const Scene& scene) {
   std::error_code ec;
@@ -441,27 +506,28 @@ std::string overridesText(const SceneOverrides& o) {
 
 }  // namespace
 
-RunSummary runScene(const Scene& scene, const std::string& outDir, int threads, const RunControl& control) {
+std::unique_ptr<Session> Session::start(Scene scene, const std::string& outDir, int threads, const RunControl& control) {
   // Everything that can be refused is checked before the folder is made.
   const auto t0 = Clock::now();
   BuiltScene built = buildSimulation(scene, threads);
   const double buildSeconds = secondsSince(t0);
   prepareFolder(outDir, scene);
-  Log log(control.progress, scene.output.log.empty() ? "" : outDir + "/" + scene.output.log, false);
-  log.line(format("ballast %s: scene %s%s: %d grains, %zu shapes, %d walls, %zu stages, %d thread(s); output in %s",
-                  control.command.c_str(), scene.file.c_str(), overridesText(scene.overrides).c_str(), built.sim->bodies().size(),
-                  built.sim->shapes().size(), built.sim->wallCount(), scene.stages.size(), built.sim->options().threads,
-                  outDir.c_str()));
+  auto log = std::make_unique<Log>(control.progress, scene.output.log.empty() ? "" : outDir + "/" + scene.output.log, false);
+  log->line(format("ballast %s: scene %s%s: %d grains, %zu shapes, %d walls, %zu stages, %d thread(s); output in %s",
+                   control.command.c_str(), scene.file.c_str(), overridesText(scene.overrides).c_str(), built.sim->bodies().size(),
+                   built.sim->shapes().size(), built.sim->wallCount(), scene.stages.size(), built.sim->options().threads,
+                   outDir.c_str()));
   for (size_t i = 0; i < built.fills.size(); ++i)
-    log.line(format("placement: %d grains in %d trials (%.2f s), seed %llu", built.fills[i].placed, built.fills[i].trials,
-                    built.fills[i].seconds, static_cast<unsigned long long>(scene.fills[i].seed)));
-  log.line(format("built in %.2f s", buildSeconds));
-  Runner runner(scene, std::move(built.sim), outDir, control);
-  runner.start(std::move(built.fills), log);
-  return runner.run();
+    log->line(format("placement: %d grains in %d trials (%.2f s), seed %llu", built.fills[i].placed, built.fills[i].trials,
+                     built.fills[i].seconds, static_cast<unsigned long long>(scene.fills[i].seed)));
+  log->line(format("built in %.2f s", buildSeconds));
+  auto runner = std::make_unique<Runner>(std::move(scene), std::move(built.sim), outDir, control, std::move(log));
+  runner->start(std::move(built.fills));
+  runner->open();
+  return std::unique_ptr<Session>(new Session(std::move(runner)));
 }
 
-RunSummary restartRun(const std::string& path, const RestartOptions& options, const RunControl& control) {
+std::unique_ptr<Session> Session::restart(const std::string& path, const RestartOptions& options, const RunControl& control) {
   Checkpoint c = readCheckpoint(path, options.threads);
   ByteReader& r = c.runnerState;
   SceneSource source;
@@ -491,12 +557,59 @@ RunSummary restartRun(const std::string& path, const RestartOptions& options, co
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
   if (ec) throw OutputError("cannot create " + out + ": " + ec.message());
-  Log log(control.progress, scene.output.log.empty() ? "" : out + "/" + scene.output.log, true);
-  log.line(format("ballast %s --restart %s: scene %s%s, written by 'ballast %s'", control.command.c_str(), path.c_str(),
-                  source.file.c_str(), overridesText(source.overrides).c_str(), c.command.c_str()));
-  Runner runner(scene, std::move(c.sim), out, control);
-  runner.resume(r, log, replacedBy);
-  return runner.run();
+  auto log = std::make_unique<Log>(control.progress, scene.output.log.empty() ? "" : out + "/" + scene.output.log, true);
+  log->line(format("ballast %s --restart %s: scene %s%s, written by 'ballast %s'", control.command.c_str(), path.c_str(),
+                   source.file.c_str(), overridesText(source.overrides).c_str(), c.command.c_str()));
+  auto runner = std::make_unique<Runner>(std::move(scene), std::move(c.sim), out, control, std::move(log));
+  runner->resume(r, replacedBy);
+  runner->open();
+  return std::unique_ptr<Session>(new Session(std::move(runner)));
+}
+
+Session::Session(std::unique_ptr<Runner> runner) : runner_(std::move(runner)) {}
+Session::~Session() = default;
+
+std::int64_t Session::step(std::int64_t n) {
+  std::int64_t done = 0;
+  while (done < n && !finished() && !interrupted()) done += runner_->advance(n - done);
+  return done;
+}
+
+std::int64_t Session::runStage() {
+  const int k = runner_->stage();
+  std::int64_t done = 0;
+  while (runner_->stage() == k && !finished() && !interrupted())
+    done += runner_->advance(std::numeric_limits<std::int64_t>::max());
+  return done;
+}
+
+void Session::run() {
+  while (!finished() && !interrupted()) runner_->advance(std::numeric_limits<std::int64_t>::max());
+}
+
+bool Session::finished() const { return runner_->finished(); }
+bool Session::interrupted() const { return runner_->interrupted(); }
+int Session::stage() const { return runner_->stage(); }
+const Scene& Session::scene() const { return runner_->scene(); }
+const std::string& Session::outDir() const { return runner_->outDir(); }
+solver::Simulation& Session::simulation() { return runner_->simulation(); }
+const solver::Simulation& Session::simulation() const { return runner_->simulation(); }
+const std::vector<StageRecord>& Session::stages() const { return runner_->stages(); }
+const std::string& Session::historyText() const { return runner_->historyText(); }
+void Session::flushHistory() { runner_->flushHistory(); }
+void Session::writeCheckpoint(const std::string& path) { runner_->writeCheckpointNow(path); }
+RunSummary Session::release() { return runner_->release(); }
+
+RunSummary runScene(const Scene& scene, const std::string& outDir, int threads, const RunControl& control) {
+  std::unique_ptr<Session> s = Session::start(scene, outDir, threads, control);
+  s->run();
+  return s->release();
+}
+
+RunSummary restartRun(const std::string& path, const RestartOptions& options, const RunControl& control) {
+  std::unique_ptr<Session> s = Session::restart(path, options, control);
+  s->run();
+  return s->release();
 }
 
 }  // namespace ballast::run

@@ -1,7 +1,8 @@
 // The one stage runner, behind `ballast run` and `ballast oedometer`: it builds a scene's simulation (or
 // restores it from a checkpoint), runs the stages in order (their changes, stop conditions and
 // snapshots), writes the history, the log, the final state and the scene's report, writes checkpoints
-// periodically and when interrupted, and continues a run from one with the same bits.
+// periodically and when interrupted, and continues a run from one with the same bits. runScene and
+// restartRun run a whole scene; Session (session.hpp) is the same runner driven call by call.
 #pragma once
 
 #include "ballast/run/report.hpp"
