@@ -32,7 +32,12 @@ find_package(Threads REQUIRED)
 set(BALLAST_LIBRARIES "" CACHE STRING "Library folders to build, in dependency order (empty: all)")
 set(BALLAST_BUILD_LIBRARIES ${BALLAST_LIBRARIES})
 if(NOT BALLAST_BUILD_LIBRARIES)
-  set(BALLAST_BUILD_LIBRARIES base plot geom shapegen contact solver io run apps)
+  set(BALLAST_BUILD_LIBRARIES base plot geom shapegen contact solver io run python apps)
+endif()
+# The Python module (python/) links the static libraries into a shared object: they are compiled as
+# position-independent code then (it changes no result: the same instructions' arithmetic, relocated).
+if("python" IN_LIST BALLAST_BUILD_LIBRARIES)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 endif()
 foreach(lib IN LISTS BALLAST_BUILD_LIBRARIES)
   add_subdirectory(${lib})

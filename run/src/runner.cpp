@@ -569,19 +569,14 @@ std::unique_ptr<Session> Session::restart(const std::string& path, const Restart
 Session::Session(std::unique_ptr<Runner> runner) : runner_(std::move(runner)) {}
 Session::~Session() = default;
 
-std::int64_t Session::step(std::int64_t n) {
+std::int64_t Session::step(std::int64_t n, bool inStage) {
+  const int k = runner_->stage();
   std::int64_t done = 0;
-  while (done < n && !finished() && !interrupted()) done += runner_->advance(n - done);
+  while (done < n && !finished() && !interrupted() && !(inStage && runner_->stage() != k)) done += runner_->advance(n - done);
   return done;
 }
 
-std::int64_t Session::runStage() {
-  const int k = runner_->stage();
-  std::int64_t done = 0;
-  while (runner_->stage() == k && !finished() && !interrupted())
-    done += runner_->advance(std::numeric_limits<std::int64_t>::max());
-  return done;
-}
+std::int64_t Session::runStage() { return step(std::numeric_limits<std::int64_t>::max(), true); }
 
 void Session::run() {
   while (!finished() && !interrupted()) runner_->advance(std::numeric_limits<std::int64_t>::max());

@@ -30,9 +30,9 @@ class Session {
   Session(const Session&) = delete;
   Session& operator=(const Session&) = delete;
 
-  // Up to `n` steps; fewer when the run finishes or RunControl::interrupt stops it (after its
-  // checkpoint). Returns the steps made.
-  std::int64_t step(std::int64_t n);
+  // Up to `n` steps; fewer when the run finishes, when RunControl::interrupt stops it (after its
+  // checkpoint) or, with `inStage`, when the stage under way ends. Returns the steps made.
+  std::int64_t step(std::int64_t n, bool inStage = false);
   // The stage under way to its stop (or to an interrupt); returns the steps made.
   std::int64_t runStage();
   // Every stage left.
