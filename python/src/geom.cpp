@@ -7,6 +7,8 @@
 
 #include <pybind11/stl.h>
 
+#include <cmath>
+
 namespace ballast::python {
 namespace {
 
@@ -51,7 +53,11 @@ void bindGeom(py::module_& m) {
       .def(py::init([](const py::object& position, const py::object& orientation) {
              Pose p;
              if (!position.is_none()) p.t = toVec3(position, "position");
-             if (!orientation.is_none()) p.q = toQuat(orientation).normalized();
+             if (!orientation.is_none()) {
+               // A unit quaternion is kept as given (a body's orientation read back gives its pose's bits).
+               const geom::Quat q = toQuat(orientation);
+               p.q = std::abs(q.norm() - 1.0) <= 1e-12 ? q : q.normalized();
+             }
              return p;
            }),
            py::arg("position") = py::none(), py::arg("orientation") = py::none())

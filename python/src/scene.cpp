@@ -7,6 +7,9 @@
 #include "ballast/run/oedometer.hpp"
 
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include <filesystem>
 
 #include <stdexcept>
 
@@ -41,8 +44,8 @@ std::shared_ptr<const run::Scene> sceneOf(const py::object& o, const py::object&
 
 void bindScene(py::module_& m) {
   py::class_<SceneHandle>(m, "Scene", "A scene as the scene reader reads it (docs/scene-format.md)")
-      .def_static("load", [](const std::string& path, const py::object& seed, const py::object& grains) {
-             return SceneHandle{std::make_shared<const run::Scene>(run::loadScene(path, overridesOf(seed, grains)))};
+      .def_static("load", [](const std::filesystem::path& path, const py::object& seed, const py::object& grains) {
+             return SceneHandle{std::make_shared<const run::Scene>(run::loadScene(path.string(), overridesOf(seed, grains)))};
            }, py::arg("path"), py::arg("seed") = py::none(), py::arg("grains") = py::none(),
            "A TOML scene file; seed and grains as the command line's --seed and --grains")
       .def_static("parse", [](const std::string& text, const std::string& name, const std::string& baseDir,

@@ -8,6 +8,9 @@
 #include "ballast/shapegen/statistics.hpp"
 
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include <filesystem>
 
 #include <memory>
 #include <optional>
@@ -76,19 +79,19 @@ void bindShapegen(py::module_& m) {
            "Grains 0..count-1 of the seed: nuclei in a cube of side `box` at least `lmin` apart (`trials` rejections "
            "in a row end it), the Voronoi cell of C0 scaled by factors uniform in [min, max] per axis (`scale` for all "
            "three, default [0.030, 0.045]), rotated uniformly at random, in its principal frame")
-      .def_static("load", [](const std::string& path) {
+      .def_static("load", [](const std::filesystem::path& path) {
              auto l = std::make_shared<Library>();
-             l->lib = io::readShapeLibrary(path);
+             l->lib = io::readShapeLibrary(path.string());
              return l;
            }, py::arg("path"))
-      .def("save", [](const Library& l, const std::string& path) { io::writeShapeLibrary(path, l.lib); }, py::arg("path"))
-      .def("write_yade", [](const Library& l, const std::string& path) { io::writeShapeLibraryYade(path, l.lib); }, py::arg("path"))
-      .def("write_vtu", [](Library& l, const std::string& path, const std::string& colorBy) {
+      .def("save", [](const Library& l, const std::filesystem::path& path) { io::writeShapeLibrary(path.string(), l.lib); }, py::arg("path"))
+      .def("write_yade", [](const Library& l, const std::filesystem::path& path) { io::writeShapeLibraryYade(path.string(), l.lib); }, py::arg("path"))
+      .def("write_vtu", [](Library& l, const std::filesystem::path& path, const std::string& colorBy) {
              const auto stat = shapegen::statFromName(colorBy);
              if (!stat) throw py::value_error("color_by: unknown statistic '" + colorBy + "'");
-             io::writeShapeLibraryVtu(path, l.lib, l.statistics(), *stat);
+             io::writeShapeLibraryVtu(path.string(), l.lib, l.statistics(), *stat);
            }, py::arg("path"), py::arg("color_by") = "equivalent_diameter")
-      .def("write_stats_json", [](Library& l, const std::string& path) { io::writeStatsJson(path, l.lib, l.statistics()); },
+      .def("write_stats_json", [](Library& l, const std::filesystem::path& path) { io::writeStatsJson(path.string(), l.lib, l.statistics()); },
            py::arg("path"))
       .def("__len__", [](const Library& l) { return l.lib.grains.size(); })
       .def("__getitem__", [](const Library& l, py::ssize_t i) {
