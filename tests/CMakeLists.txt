@@ -5,6 +5,11 @@ foreach(lib IN ITEMS base plot geom shapegen contact solver io run apps)
   endif()
 endforeach()
 
+# The Python module's pytest suite (tests/python), run by ctest like the others.
+if("python" IN_LIST BALLAST_BUILD_LIBRARIES)
+  add_subdirectory(python)
+endif()
+
 # docs/ARCHITECTURE.md draws the library graph CMake builds (library_graph.txt, written at configure time).
 add_test(NAME architecture_graph
          COMMAND ${CMAKE_COMMAND} -DGRAPH=${CMAKE_BINARY_DIR}/library_graph.txt -DDOC=${PROJECT_SOURCE_DIR}/docs/ARCHITECTURE.md
