@@ -1,6 +1,7 @@
 """What the Python tests share: where the sources and the built executable are (set by ctest,
 tests/python/CMakeLists.txt), the command line run as a user would, and small scenes."""
 import os
+import signal
 import subprocess
 
 import pytest
@@ -29,3 +30,12 @@ def read(path):
 @pytest.fixture
 def work(tmp_path):
     return tmp_path
+
+
+@pytest.fixture
+def python_sigint():
+    """Python's own SIGINT handler, whatever the process inherited (a shell starts background jobs with
+    SIGINT ignored, and Python then installs none)."""
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    yield
+    signal.signal(signal.SIGINT, previous)

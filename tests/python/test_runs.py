@@ -86,7 +86,7 @@ def test_refusals_are_the_commands(work):
         ballast.oedometer(preset="soft", config=old)
 
 
-def test_ctrl_c_during_a_whole_run_writes_the_checkpoint(work):
+def test_ctrl_c_during_a_whole_run_writes_the_checkpoint(work, python_sigint):
     text = open(source("examples", "yade-packing.toml")).read().replace('"../data/', '"%s/' % source("data"))
     text = text.replace("steps = 1500\nunbalanced = 0.05", "steps = 10000000\nunbalanced = 1e-9")
     (work / "long.toml").write_text(text)

@@ -260,7 +260,7 @@ def test_stepping_releases_the_gil_and_guards_the_state(work):
     assert counts["ran"] > 10 and counts["busy"] > 0
 
 
-def test_ctrl_c_stops_a_step_loop_cleanly(work):
+def test_ctrl_c_stops_a_step_loop_cleanly(work, python_sigint):
     toml, d, base = yade_packing_pair(work)
     d["stages"][0]["steps"] = 10 ** 7  # far more than the test waits for
     d["stages"][0].pop("unbalanced")
