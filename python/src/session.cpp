@@ -2,7 +2,7 @@
 // GIL; between chunks the signals are checked (Ctrl-C: the history is written, a checkpoint too, then
 // KeyboardInterrupt) and the callbacks due are called with the GIL held, as YADE's PyRunner, at every
 // step that is a multiple of their period. Chunks grow while a chunk takes under 25 ms, so the loop's
-// own cost stays far below a step's and Ctrl-C answers within about 0.1 s.
+// own cost stays far below a step's and Ctrl-C answers within 0.2 s (a chunk halves above 100 ms).
 #include "bindings.hpp"
 #include "scene.hpp"
 #include "session.hpp"
