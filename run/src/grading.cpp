@@ -18,6 +18,11 @@ GrainSizes grainSizes(const solver::Simulation& sim) {
     g.sieve.push_back(shapegen::sieveSize(sim.shapes()[b.shape[id]]));
     g.mass.push_back(b.mass[id]);
   }
+  // Fines removed by crushing pass every sieve.
+  if (sim.state().finesMass > 0.0) {
+    g.sieve.push_back(0.0);
+    g.mass.push_back(sim.state().finesMass);
+  }
   return g;
 }
 

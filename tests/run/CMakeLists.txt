@@ -8,6 +8,7 @@ add_executable(run_tests
   test_oedometer.cpp
   test_placement.cpp
   test_runner.cpp
+  test_grading.cpp
 )
 target_link_libraries(run_tests PRIVATE ballast::run ${VTK_LIBRARIES} GTest::gtest_main ballast_warnings)
 target_compile_definitions(run_tests PRIVATE BALLAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BALLAST_DATA_DIR="${PROJECT_SOURCE_DIR}/data"

@@ -12,7 +12,8 @@ namespace ballast::run {
 // The apertures of the grading curves, m: 1 mm to 63 mm in the usual series (EN 933-2 sizes).
 const std::vector<double>& sieveApertures();
 
-// The sieve size of each alive grain (m) and its mass (kg), in id order.
+// The sieve size of each alive grain (m) and its mass (kg), in id order; then the fines that crushing
+// removed, if any, as one entry of size 0.
 struct GrainSizes {
   std::vector<double> sieve, mass;
 };
