@@ -529,7 +529,7 @@ solver::CrushingOptions defaultCrushing() {
   c.sigma0 = 3.6e8;  // Pa mm: 20 MPa for r_eq = 18 mm (docs/crushing.md: sensitivity study)
   c.weibullM = 3.0;
   c.d0 = 0.04;
-  c.minVolume = 0.04 * 0.04 * 0.04 / 64.0;  // an eighth of a 40 mm grain's size
+  c.minVolume = 0.04 * 0.04 * 0.04 / 64.0;  // (10 mm)^3: a 40 mm grain broken to a quarter of its size
   c.removeFines = false;
   return c;
 }

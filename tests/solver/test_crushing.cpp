@@ -4,6 +4,8 @@
 // count and across a save and restore.
 #include "support.hpp"
 
+#include "ballast/solver/measures.hpp"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
@@ -208,6 +210,38 @@ TEST(Crushing, ASqueezedCubeSplitsAtTheFirstCheckItsStressExceedsItsStrength) {
     sim->step();
     const Energies& e = sim->energy();
     ASSERT_LT(std::abs(e.balance()), 0.01 * e.scale()) << "step " << sim->stepCount();
+  }
+}
+
+// Pieces below the minimum volume: kept, they never split again; removed, they leave as fines whose
+// mass is counted to the last bit of the parent's.
+TEST(Crushing, PiecesBelowTheMinimumVolumeStayWholeOrLeaveAsCountedFines) {
+  const double s = 0.04, sigma0 = 40e6 * 1000 * equivalentRadius(s * s * s);
+  for (const bool remove : {false, true}) {
+    SCOPED_TRACE(remove ? "removed" : "kept");
+    auto sim = squeezed(true, 1, sigma0);
+    CrushingOptions c = sim->state().crushing;
+    c.minVolume = 0.5 * s * s * s;  // the cube splits, its quarters are below
+    c.removeFines = remove;
+    sim->setCrushing(c);
+    const double m0 = sim->bodies().mass[0];
+    while (sim->state().splits == 0 && sim->stepCount() < 60000) sim->step();
+    ASSERT_EQ(sim->state().splits, 1);
+    if (remove) {
+      EXPECT_EQ(aliveGrains(*sim), 0);
+      EXPECT_NEAR(sim->state().finesMass, m0, 1e-12 * m0);
+      EXPECT_GT(sim->energy().removed, 0.0);
+    } else {
+      EXPECT_EQ(aliveGrains(*sim), 4);
+      EXPECT_EQ(sim->state().finesMass, 0.0);
+      double m = 0.0;
+      for (int i = 1; i < sim->bodies().size(); ++i) m += sim->bodies().alive[i] ? sim->bodies().mass[i] : 0.0;
+      EXPECT_NEAR(m, m0, 1e-12 * m0);
+    }
+    // The plate goes on pressing the pieces (or falls on the floor): no further split.
+    for (int i = 0; i < 3000; ++i) sim->step();
+    EXPECT_EQ(sim->state().splits, 1);
+    EXPECT_LT(std::abs(sim->energy().balance()), 0.01 * sim->energy().scale());
   }
 }
 
