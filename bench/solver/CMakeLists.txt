@@ -1,3 +1,7 @@
 add_executable(bench_solver bench_solver.cpp)
 target_link_libraries(bench_solver PRIVATE ballast::solver ballast::io benchmark::benchmark ballast_warnings)
 target_compile_definitions(bench_solver PRIVATE BALLAST_PACKING_FILE="${PROJECT_SOURCE_DIR}/data/yade-packing-241.txt")
+
+add_executable(bench_crushing bench_crushing.cpp)
+target_link_libraries(bench_crushing PRIVATE ballast::solver ballast::io benchmark::benchmark ballast_warnings)
+target_compile_definitions(bench_crushing PRIVATE BALLAST_PACKING_FILE="${PROJECT_SOURCE_DIR}/data/yade-packing-241.txt")
