@@ -13,7 +13,11 @@ set(env
 if(BALLAST_SANITIZE)
   execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE asan_runtime
                   OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
-  list(APPEND env "LD_PRELOAD=${asan_runtime}" "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1" "BALLAST_SANITIZED=1")
+  # libstdc++ right after it: ASan's __cxa_throw interceptor binds the real one when the runtime starts,
+  # and python itself does not link libstdc++, so without it the module's first throw aborts.
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so OUTPUT_VARIABLE cxx_runtime
+                  OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
+  list(APPEND env "LD_PRELOAD=${asan_runtime}:${cxx_runtime}" "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1" "BALLAST_SANITIZED=1")
 endif()
 if(BALLAST_PYTHON_PTH)
   # The interpreters the build pointed at the package (test_import.py runs them without PYTHONPATH).
