@@ -16,6 +16,7 @@
 
 #include <cmath>
 #include <csignal>
+#include <cstdio>
 #include <filesystem>
 #include <sstream>
 
@@ -291,6 +292,11 @@ TEST(Runner, ACrushedGrainsFragmentsAreCountedSavedAndRestartedToTheSameBytes) {
   EXPECT_EQ(rows.front(), (std::vector<std::string>{"step", "grains", "splits", "fines_mass", "crushing", "balance", "wall.plate.z"}));
   EXPECT_EQ(rows.back()[1], std::to_string(solver::aliveGrains(*r.sim)));
   EXPECT_EQ(rows.back()[2], std::to_string(r.sim->state().splits));
+  // The log's energy account names the crushing term (the balance counts it).
+  char term[64];
+  std::snprintf(term, sizeof term, ", crushing %.4g;", r.sim->energy().crushing);
+  EXPECT_GT(r.sim->energy().crushing, 0.0);
+  EXPECT_NE(readFile(ref + "/run.log").find(term), std::string::npos) << term;
   // The fragments' library holds every grain at the end, each read back with its volume.
   const shapegen::ShapeLibrary lib = io::readShapeLibrary(ref + "/fragments.lib");
   ASSERT_EQ(static_cast<int>(lib.grains.size()), solver::aliveGrains(*r.sim));
