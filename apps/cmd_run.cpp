@@ -13,7 +13,7 @@ namespace ballast::apps {
 void addRunCommand(CLI::App& app, int& exitCode) {
   auto* cmd = app.add_subcommand(
       "run",
-      "Run a scene file: grains, walls, stages, outputs, report (docs/scene-format.md). Writes into --out the\n"
+      "Run a scene file: grains, walls, stages, crushing, outputs, report (docs/scene-format.md). Writes into --out the\n"
       "history CSV, the final grains, the log, a copy of the scene and what the scene asks for (snapshots,\n"
       "the oedometer's curves and figures). SIGINT or SIGTERM writes a checkpoint and stops (exit code\n"
       "128 + signal); --restart CHECKPOINT continues with the same bits (with a scene file: that scene's\n"
