@@ -1,5 +1,6 @@
 #include "ballast/base/worker_pool.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 namespace ballast {
@@ -39,22 +40,51 @@ WorkerPool::WorkerPool(int threads) {
 }
 
 WorkerPool::~WorkerPool() {
-  stop_ = true;
+  stop_.store(true, std::memory_order_release);
   generation_.fetch_add(1, std::memory_order_release);
   generation_.notify_all();
   for (std::thread& t : threads_) t.join();
 }
 
-void WorkerPool::dispatch(Task task, void* context) {
-  task_ = task;
-  context_ = context;
-  pending_.store(static_cast<int>(threads_.size()), std::memory_order_relaxed);
+void WorkerPool::dispatch(Task task, void* context, int n, int chunk) {
+  const std::uint32_t region = static_cast<std::uint32_t>(claim_.load(std::memory_order_relaxed) >> 32) + 1;
+  Region& r = regions_[region & 1u];
+  const int chunks = (n + chunk - 1) / chunk;
+  r.task.store(task, std::memory_order_relaxed);
+  r.context.store(context, std::memory_order_relaxed);
+  r.n.store(n, std::memory_order_relaxed);
+  r.chunk.store(chunk, std::memory_order_relaxed);
+  r.chunks.store(chunks, std::memory_order_relaxed);
+  finished_.store(0, std::memory_order_relaxed);
+  // Publishes the slot: a claim that succeeds on this region number reads it after this store.
+  claim_.store(static_cast<std::uint64_t>(region) << 32, std::memory_order_release);
   generation_.fetch_add(1, std::memory_order_release);
   generation_.notify_all();
-  task(context, 0);
-  if (!spinFor([&] { return pending_.load(std::memory_order_acquire) == 0; }, kSpinMicros)) {
-    for (int p = pending_.load(std::memory_order_acquire); p != 0; p = pending_.load(std::memory_order_acquire))
-      pending_.wait(p, std::memory_order_acquire);
+  runChunks(0);
+  // Only chunks that a worker has claimed and not finished are left to wait for.
+  if (!spinFor([&] { return finished_.load(std::memory_order_acquire) == chunks; }, kSpinMicros)) {
+    for (int f = finished_.load(std::memory_order_acquire); f != chunks; f = finished_.load(std::memory_order_acquire))
+      finished_.wait(f, std::memory_order_acquire);
+  }
+}
+
+void WorkerPool::runChunks(int worker) {
+  std::uint64_t c = claim_.load(std::memory_order_acquire);
+  for (;;) {
+    const std::uint32_t region = static_cast<std::uint32_t>(c >> 32);
+    const int next = static_cast<int>(c & 0xffffffffu);
+    const Region& r = regions_[region & 1u];
+    // A stale `c` may read a slot refilled for a later region; then the claim below fails.
+    const int chunks = r.chunks.load(std::memory_order_relaxed);
+    if (region == 0 || next >= chunks) return;
+    if (!claim_.compare_exchange_weak(c, c + 1, std::memory_order_acq_rel, std::memory_order_acquire)) continue;
+    // Claimed chunk `next` of `region`: the region cannot end before it is finished, so the slot holds.
+    const int n = r.n.load(std::memory_order_relaxed), chunk = r.chunk.load(std::memory_order_relaxed);
+    const int begin = next * chunk;
+    r.task.load(std::memory_order_relaxed)(r.context.load(std::memory_order_relaxed), begin, std::min(n, begin + chunk),
+                                           worker);
+    if (finished_.fetch_add(1, std::memory_order_acq_rel) + 1 == chunks) finished_.notify_one();
+    c = claim_.load(std::memory_order_acquire);
   }
 }
 
@@ -64,9 +94,8 @@ void WorkerPool::workerLoop(int worker) {
     if (!spinFor([&] { return generation_.load(std::memory_order_acquire) != seen; }, kSpinMicros))
       generation_.wait(seen, std::memory_order_acquire);
     seen = generation_.load(std::memory_order_acquire);
-    if (stop_) return;
-    task_(context_, worker);
-    if (pending_.fetch_sub(1, std::memory_order_acq_rel) == 1) pending_.notify_one();
+    if (stop_.load(std::memory_order_acquire)) return;
+    runChunks(worker);
   }
 }
 

@@ -1,11 +1,12 @@
-// A fixed set of worker threads for the step loop. Work is split statically: item chunks are dealt to
-// workers round-robin, so which worker runs an item never changes for a given thread count, and every
-// result is written to a per-item slot — the bits never depend on the thread count or on timing. The
-// caller's thread is worker 0. `run` allocates nothing and never throws.
+// A fixed set of worker threads for the step loop. A parallel region splits [0, n) into fixed chunks,
+// and each free thread claims the next chunk (one atomic counter): a worker the OS has descheduled
+// never holds the region up, because the caller's thread (worker 0) and the other workers take its
+// share. Which thread computes a chunk therefore varies from run to run, so every result must go to a
+// per-item slot and `worker` may only pick per-thread scratch: the bits never depend on the thread
+// count or on timing. `forChunks` allocates nothing and never throws; neither may its function.
 // Waiting is a short busy spin with the CPU's pause hint (the regions of one step follow each other
 // within microseconds), then a futex wait (std::atomic::wait). No sched_yield: a thread that yields
-// hands its core to any other runnable process for a whole scheduler tick, which stalled every region
-// of a step when the machine had other work (even at nice 19).
+// hands its core to any other runnable process for a whole scheduler tick.
 #pragma once
 
 #include <atomic>
@@ -24,49 +25,42 @@ class WorkerPool {
 
   int size() const { return static_cast<int>(threads_.size()) + 1; }
 
-  // Calls fn(worker) once on each worker 0..size()-1 and returns when all have finished.
-  template <class F>
-  void run(F&& fn) {
-    if (threads_.empty()) {
-      fn(0);
-      return;
-    }
-    dispatch(&invoke<std::remove_reference_t<F>>, &fn);
-  }
-
-  // fn(begin, end, worker) over [0, n) in chunks of `chunk` items, chunk k on worker k % size().
+  // fn(begin, end, worker) over [0, n) in chunks of `chunk` items, each chunk exactly once, on
+  // whichever thread claims it (worker 0 is the caller's thread); returns when all have finished.
+  // A job of one chunk runs on the caller alone.
   template <class F>
   void forChunks(int n, int chunk, F&& fn) {
     if (n <= 0) return;
-    const int workers = size();
-    if (workers == 1 || n <= chunk) {
+    if (threads_.empty() || n <= chunk) {
       fn(0, n, 0);
       return;
     }
-    const int chunks = (n + chunk - 1) / chunk;
-    run([&](int w) {
-      for (int k = w; k < chunks; k += workers) {
-        const int b = k * chunk;
-        fn(b, b + chunk < n ? b + chunk : n, w);
-      }
-    });
+    dispatch(&invoke<std::remove_reference_t<F>>, &fn, n, chunk);
   }
 
  private:
-  using Task = void (*)(void*, int);
+  using Task = void (*)(void*, int begin, int end, int worker);
   template <class F>
-  static void invoke(void* f, int worker) {
-    (*static_cast<F*>(f))(worker);
+  static void invoke(void* f, int begin, int end, int worker) {
+    (*static_cast<F*>(f))(begin, end, worker);
   }
-  void dispatch(Task task, void* context);
+  // A region's job. Two slots, by region parity: a late worker may still read the previous region's
+  // slot while the caller fills the next one; its claim then fails on the region number.
+  struct Region {
+    std::atomic<Task> task{nullptr};
+    std::atomic<void*> context{nullptr};
+    std::atomic<int> n{0}, chunk{1}, chunks{0};
+  };
+  void dispatch(Task task, void* context, int n, int chunk);
+  void runChunks(int worker);
   void workerLoop(int worker);
 
   std::vector<std::thread> threads_;
-  Task task_ = nullptr;      // written before generation_ is bumped (release), read after (acquire)
-  void* context_ = nullptr;
-  bool stop_ = false;
-  std::atomic<std::uint32_t> generation_{0};
-  std::atomic<int> pending_{0};
+  Region regions_[2];
+  std::atomic<std::uint64_t> claim_{0};        // region number << 32 | next chunk to claim
+  std::atomic<int> finished_{0};               // chunks of the current region done
+  std::atomic<std::uint32_t> generation_{0};   // bumped per region, wakes sleeping workers
+  std::atomic<bool> stop_{false};
 };
 
 }  // namespace ballast
