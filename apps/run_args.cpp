@@ -11,6 +11,8 @@ void addRunOptions(CLI::App* cmd, RunArgs& a, const char* defaultCheckpoint) {
   cmd->add_option("--grains", a.grains, "Grains the scene's fill places (its trials: at least 50 per grain)")->check(CLI::PositiveNumber);
   cmd->add_flag("--crushing", a.crushing,
                 "Grains split under load: the scene's [crushing], or the default criterion when it has none (docs/crushing.md)");
+  cmd->add_flag("--no-vibration", a.noVibration,
+                "Leave out the stages in which a wall vibrates, and every wall's vibration (docs/scene.md)");
   cmd->add_option("--checkpoint", a.checkpoint, std::string("Checkpoint file (default: ") + defaultCheckpoint + ")");
   cmd->add_option("--checkpoint-every", a.every, "Also write the checkpoint every N steps (default: 0, off)")
       ->check(CLI::NonNegativeNumber);
@@ -22,6 +24,7 @@ void applyRunArgs(const CLI::App& cmd, const RunArgs& a, run::RunRequest& q) {
   if (cmd.count("--seed")) q.overrides.seed = a.seed;
   if (cmd.count("--grains")) q.overrides.grains = a.grains;
   q.overrides.crushing = a.crushing;
+  q.overrides.noVibration = a.noVibration;
   q.checkpoint = a.checkpoint;
   q.checkpointEvery = a.every;
   q.checkpointMinutes = a.minutes;

@@ -18,6 +18,7 @@ struct RunArgs {
   std::uint64_t seed = 0;
   int grains = 0;
   bool crushing = false;
+  bool noVibration = false;
 };
 
 void addRunOptions(CLI::App* cmd, RunArgs& a, const char* defaultCheckpoint);

@@ -21,6 +21,7 @@ void enterWall(const Scene& scene, int index, double t0, solver::Simulation& sim
   solver::WallSpec spec = entry.spec;
   spec.force = startingAt({entry.spec.force, entry.forceFromStage}, t0);
   spec.velocity = startingAt({entry.spec.velocity, entry.velocityFromStage}, t0);
+  spec.vibration = startingAt({entry.spec.vibration, entry.vibrationFromStage}, t0);
   if (entry.onGrains) {
     // The plane moves along its normal n to s = min over the grains' vertices of n.(v - p): all of them
     // then lie on its inner side and the extreme one on it.

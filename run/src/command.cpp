@@ -88,9 +88,12 @@ RunOutcome execute(const RunRequest& q) {
   control.progress = q.progress;
   RunOutcome outcome;
   if (!q.restart.empty()) {
-    if (q.overrides.seed || q.overrides.grains || q.overrides.crushing)
+    if (q.overrides.seed || q.overrides.grains || q.overrides.crushing || q.overrides.noVibration)
       throw InputError("command line", 0,
-                       std::string(q.overrides.seed ? "--seed" : q.overrides.grains ? "--grains" : "--crushing") +
+                       std::string(q.overrides.seed     ? "--seed"
+                                   : q.overrides.grains ? "--grains"
+                                   : q.overrides.crushing ? "--crushing"
+                                                          : "--no-vibration") +
                            ": the parameters of a restarted run come from its checkpoint");
     if (!q.preset.empty()) throw InputError("command line", 0, "--preset: the parameters of a restarted run come from its checkpoint");
     RestartOptions o;

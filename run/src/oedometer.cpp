@@ -21,6 +21,17 @@ LoadCurveAnalysis analyseLoadCurve(const LoadCurve& c, double peakForce) {
   LoadCurveAnalysis a;
   for (double u : c.u) a.peakDisplacement = std::min(a.peakDisplacement, u);
   a.residualDisplacement = c.u.empty() ? 0.0 : c.u.back();
+  constexpr double kSettlementForce = 1e5;
+  for (size_t i = 0; i < c.F.size(); ++i) {
+    if (-c.F[i] < kSettlementForce) continue;
+    double u = c.u[i];
+    if (i > 0 && -c.F[i - 1] < kSettlementForce) {
+      const double w = (kSettlementForce + c.F[i - 1]) / (c.F[i - 1] - c.F[i]);
+      u = c.u[i - 1] + w * (c.u[i] - c.u[i - 1]);
+    }
+    a.settlementAt100kN = -u;
+    break;
+  }
   size_t peak = 0;
   for (size_t i = 0; i < c.F.size(); ++i)
     if (c.F[i] < c.F[peak]) peak = i;
@@ -212,6 +223,8 @@ class OedometerReport : public Report {
     j["peak_displacement"] = a.peakDisplacement;
     j["residual_displacement"] = a.residualDisplacement;
     j["unloading_stiffness"] = a.unloadingStiffness;
+    if (std::isfinite(a.settlementAt100kN)) j["settlement_at_100kN"] = a.settlementAt100kN;
+    else j["settlement_at_100kN"] = nullptr;
     j["steps"] = v.sim.stepCount();
     j["wall_seconds"] = v.wallSeconds;
     j["restarted"] = v.restarted;

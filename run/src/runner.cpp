@@ -67,6 +67,7 @@ void saveOverrides(ByteWriter& w, const SceneOverrides& o) {
   w.putBool(o.grains.has_value());
   w.put<std::int32_t>(o.grains.value_or(0));
   w.putBool(o.crushing);
+  w.putBool(o.noVibration);
 }
 
 SceneOverrides restoreOverrides(ByteReader& r) {
@@ -81,6 +82,7 @@ SceneOverrides restoreOverrides(ByteReader& r) {
     o.grains = g;
   }
   o.crushing = r.getBool("overrides");
+  o.noVibration = r.getBool("overrides");
   return o;
 }
 
@@ -285,6 +287,7 @@ class Runner {
       if (c.motion) w.motion = *c.motion;
       if (c.force) w.force = startingAt(*c.force, origin_.time);
       if (c.velocity) w.velocity = startingAt(*c.velocity, origin_.time);
+      if (c.vibration) w.vibration = startingAt(c.vibration->u, origin_.time), w.vibrationDirection = c.vibration->direction;
     }
     if (k == 0) {
       const auto est = sim.estimateTimeStep();

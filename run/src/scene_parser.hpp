@@ -44,6 +44,8 @@ struct Parser {
   // origin = "run" | "stage"}.
   std::optional<SceneFunction> timeFunction(Table& parent, const std::string& key);
   std::optional<solver::WallMotion> motion(Table& t);
+  std::optional<SceneVibration> vibration(Table& parent);
+  bool noVibration = false;  // --no-vibration: stages with a vibrating wall are left out
   SceneColumn column(Table& t, const toml::node& n, const std::string& name);
 
   void simulation(Table& root);

@@ -5,6 +5,8 @@
 
 #include "ballast/base/files.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -105,6 +107,35 @@ std::optional<SceneFunction> Parser::timeFunction(Table& parent, const std::stri
   return out;
 }
 
+std::optional<SceneVibration> Parser::vibration(Table& parent) {
+  const toml::table* t = parent.subtable("vibration");
+  if (!t) return std::nullopt;
+  Table v(*t, parent.path("vibration"), file);
+  SceneVibration out;
+  const double amplitude = v.required("amplitude");
+  if (!(amplitude > 0.0)) v.fail(*t->get("amplitude"), "amplitude", "must be positive, m (half the double amplitude)");
+  const double frequency = v.required("frequency");
+  if (!(frequency > 0.0)) v.fail(*t->get("frequency"), "frequency", "must be positive, Hz");
+  const double duration = v.required("duration");
+  if (!(duration > 0.0)) v.fail(*t->get("duration"), "duration", "must be positive, s");
+  // Whole periods, so that the wall ends where it started instead of jumping back in one step.
+  const double periods = frequency * duration;
+  if (!(std::abs(periods - std::round(periods)) <= 1e-9 * periods) || std::round(periods) < 1.0)
+    v.fail(*t->get("duration"), "duration", "must be a whole number of periods (frequency x duration = " + std::to_string(periods) + ")");
+  const double start = v.number("start", 0.0);
+  out.u.f = solver::TimeFunction::vibration(0.0, amplitude, frequency, start, duration);
+  if (const auto d = v.vec3("direction")) {
+    if (!(d->norm() > 0.0)) v.fail(*t->get("direction"), "direction", "must not be zero");
+    out.direction = d->normalized();
+  }
+  if (const auto origin = v.string("origin")) {
+    if (*origin != "run" && *origin != "stage") v.fail(*t->get("origin"), "origin", "expected \"run\" or \"stage\"");
+    out.u.fromStage = *origin == "stage";
+  }
+  v.finish();
+  return out;
+}
+
 std::optional<solver::WallMotion> Parser::motion(Table& t) {
   const auto m = t.string("motion");
   if (!m) return std::nullopt;
@@ -187,6 +218,8 @@ void Parser::wallList(Table& root) {
     if (s.motion != solver::WallMotion::Fixed && type != "plane") t.failHere("only plane walls can move");
     if (auto f = timeFunction(t, "force")) s.force = f->f, entry.forceFromStage = f->fromStage;
     if (auto v = timeFunction(t, "velocity")) s.velocity = v->f, entry.velocityFromStage = v->fromStage;
+    if (auto v = vibration(t); v && !noVibration)
+      s.vibration = v->u.f, s.vibrationDirection = v->direction, entry.vibrationFromStage = v->u.fromStage;
     // A mass may be given to a wall that a later stage makes force-driven.
     if (auto m = t.number("mass")) {
       if (!(*m > 0.0)) t.fail(*w->get("mass"), "mass", "must be positive");
@@ -275,13 +308,14 @@ void Parser::stageList(Table& root) {
         const std::string name(k.str());
         Table wt(*ws, t.path("walls"), file);
         if (!walls.count(name)) wt.fail(v, name, "no wall named '" + name + "'");
-        if (!v.is_table()) wt.fail(v, name, "expected a table {motion, force, velocity}");
+        if (!v.is_table()) wt.fail(v, name, "expected a table {motion, force, velocity, vibration}");
         Table c(*v.as_table(), t.path("walls") + "." + name, file);
         SceneStage::WallChange change;
         change.wall = walls[name];
         change.motion = motion(c);
         change.force = timeFunction(c, "force");
         change.velocity = timeFunction(c, "velocity");
+        change.vibration = vibration(c);
         const solver::WallSpec& spec = scene.walls[change.wall].spec;
         if (change.motion && *change.motion == solver::WallMotion::Force && !(spec.mass > 0.0))
           c.failHere("wall '" + name + "' has no mass: give it motion = \"force\" and a mass in [[walls]]");
@@ -310,6 +344,8 @@ void Parser::stageList(Table& root) {
       st2.finish();
     }
     t.finish();
+    const bool vibrates = std::any_of(s.walls.begin(), s.walls.end(), [](const SceneStage::WallChange& c) { return c.vibration.has_value(); });
+    if (noVibration && vibrates) continue;
     stages[s.name] = static_cast<int>(scene.stages.size());
     scene.stages.push_back(s);
   }
@@ -552,6 +588,7 @@ Scene parseScene(const std::string& text, const std::string& name, const std::st
   p.materialList(t);
   p.grains(t);
   p.applyOverrides(overrides);
+  p.noVibration = overrides.noVibration;
   p.wallList(t);
   p.stageList(t);
   p.wallEntries(t);

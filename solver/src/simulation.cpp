@@ -168,6 +168,8 @@ int Simulation::addWall(const WallSpec& w) {
     throw std::invalid_argument("wall '" + w.name + "': a force-driven wall needs a positive mass");
   if (w.wall.material < 0 || w.wall.material >= static_cast<int>(state_.materials.size()))
     throw std::invalid_argument("wall '" + w.name + "': no material " + std::to_string(w.wall.material));
+  if (w.vibration.kind != TimeFunction::Kind::Constant && !(std::abs(w.vibrationDirection.norm() - 1.0) < 1e-12))
+    throw std::invalid_argument("wall '" + w.name + "': the vibration direction must be a unit vector");
   WallBody body;
   body.spec = w;
   body.origin = w.wall.point;

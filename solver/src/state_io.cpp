@@ -22,6 +22,9 @@ void saveWallBody(ByteWriter& w, const WallBody& b) {
   w.put(b.s), w.put(b.v);
   geom::save(w, b.contactForce);
   w.put(b.appliedForce);
+  save(w, b.spec.vibration);
+  geom::save(w, b.spec.vibrationDirection);
+  w.put(b.u), w.put(b.vibrationSpeed);
 }
 
 WallBody restoreWallBody(ByteReader& r) {
@@ -38,6 +41,9 @@ WallBody restoreWallBody(ByteReader& r) {
   b.s = r.get<double>("wall"), b.v = r.get<double>("wall");
   b.contactForce = geom::restoreVec3(r, "wall");
   b.appliedForce = r.get<double>("wall");
+  b.spec.vibration = restoreTimeFunction(r);
+  b.spec.vibrationDirection = geom::restoreVec3(r, "wall");
+  b.u = r.get<double>("wall"), b.vibrationSpeed = r.get<double>("wall");
   return b;
 }
 

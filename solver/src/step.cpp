@@ -135,7 +135,7 @@ void Simulation::computeForces() {
       int matA = 0;
       if (isWall) {
         const WallBody& w = state_.walls[c.a];
-        m.va = w.v * w.spec.wall.normal;
+        m.va = w.velocity();
         m.wall = true;
         matA = w.spec.wall.material;
       } else {

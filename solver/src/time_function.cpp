@@ -27,6 +27,9 @@ double TimeFunction::operator()(double t) const {
                                                   : 0.5 * (1.0 - std::cos(2.0 * std::numbers::pi * x));
       return base + amplitude * shape;
     }
+    case Kind::Vibration:
+      if (!(duration > 0.0) || t < start || t > start + duration) return base;
+      return base + amplitude * (1.0 - std::cos(2.0 * std::numbers::pi * frequency * (t - start)));
   }
   return 0.0;
 }
@@ -37,17 +40,19 @@ void save(ByteWriter& w, const TimeFunction& f) {
   w.putVector(f.times);
   w.putVector(f.values);
   w.put(f.base), w.put(f.amplitude), w.put(f.start), w.put(f.duration);
+  w.put(f.frequency);
 }
 
 TimeFunction restoreTimeFunction(ByteReader& r) {
   TimeFunction f;
-  f.kind = r.getEnum<TimeFunction::Kind>("time function", 3);
+  f.kind = r.getEnum<TimeFunction::Kind>("time function", 4);
   f.value = r.get<double>("time function");
   f.times = r.getVector<double>("time function table");
   f.values = r.getVector<double>("time function table");
   if (f.times.size() != f.values.size()) r.fail("time function table", "times and values differ in length");
   f.base = r.get<double>("time function"), f.amplitude = r.get<double>("time function");
   f.start = r.get<double>("time function"), f.duration = r.get<double>("time function");
+  f.frequency = r.get<double>("time function");
   return f;
 }
 

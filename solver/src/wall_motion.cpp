@@ -34,9 +34,18 @@ void moveWalls(std::vector<WallBody>& walls, double time, double dt, const Vec3&
       e.gravityWork += gravity * vMean * dt;
       e.kinetic += 0.5 * m * w.v * w.v;
     }
-    if (ds != 0.0) {
+    double du = 0.0;
+    if (w.spec.vibration.kind != TimeFunction::Kind::Constant) {
+      const double uNew = w.spec.vibration(time + dt);
+      du = uNew - w.u;
+      const double vOld = w.vibrationSpeed;
+      w.vibrationSpeed = du / dt;
+      e.loadWork += -w.contactForce.dot(w.spec.vibrationDirection) * 0.5 * (vOld + w.vibrationSpeed) * dt;
+      w.u = uNew;
+    }
+    if (ds != 0.0 || du != 0.0) {
       w.s += ds;
-      w.spec.wall.point = w.origin + w.s * n;
+      w.spec.wall.point = w.origin + w.s * n + w.u * w.spec.vibrationDirection;
     }
   }
 }

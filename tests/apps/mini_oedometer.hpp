@@ -11,7 +11,8 @@
 namespace ballast::test {
 
 // The soft oedometer preset (examples/oedometer/soft.toml) shrunk to a miniature: `grains` grains in a
-// fill `height` m deep, trimmed at `trim`, short stages, a small peak load. Written to `path`.
+// fill `height` m deep, trimmed at `trim`, short stages (the vibration: 2 ms at 1 kHz), a small peak load.
+// Written to `path`.
 struct MiniOedometer {
   int grains = 12;
   double height = 0.25, trim = 0.1;
@@ -43,6 +44,11 @@ inline std::string miniOedometerScene(const MiniOedometer& m) {
   replace("time = 1.0\n", "time = " + num(m.settleMax) + "\n");
   replace("unbalanced = 0.01", "unbalanced = " + num(m.unbalanced));
   replace("min_time = 0.02", "min_time = " + num(m.settleMin));
+  // The vibration stage: 2 periods at 1 kHz, then a short rest.
+  replace("time = 1.4\n", "time = " + num(m.settleMax + 0.002) + "\n");
+  replace("unbalanced = 0.01", "unbalanced = " + num(m.unbalanced));
+  replace("min_time = 0.42", "min_time = " + num(m.settleMin + 0.002));
+  for (int i = 0; i < 2; ++i) replace("frequency = 50, duration = 0.4,", "frequency = 1000, duration = 0.002,");
   replace("time = 0.5\n", "time = " + num(m.load) + "\n");
   replace("times = [0.25]", "times = [" + num(m.load / 2) + "]");
   replace("amplitude = 1499750.0", "amplitude = " + num(m.peak - 250.0));

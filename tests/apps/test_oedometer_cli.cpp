@@ -118,6 +118,37 @@ TEST(OedometerCli, MiniatureRunWritesEveryOutput) {
     EXPECT_EQ(readFile(out3 + "/" + f), readFile(out + "/" + f)) << f;
 }
 
+TEST(OedometerCli, NoVibrationRunsThePapersThreeStages) {
+  // The miniature vibrates (2 ms at 1 kHz) and reports the porosity after it; --no-vibration gives the
+  // bytes of the same scene with its vibration stage cut out, and is refused on a restart.
+  const std::string scene = miniOedometerScene({});
+  const size_t from = scene.find("[[stages]]\nname = \"vibration\"");
+  const size_t to = scene.find("[[stages]]", from + 1);
+  ASSERT_NE(from, std::string::npos);
+  ASSERT_NE(to, std::string::npos);
+  const std::string cfg = writeConfig("vib.toml", scene);
+  const std::string cut = writeConfig("cut.toml", std::string(scene).erase(from, to - from));
+  const std::string out = ::testing::TempDir() + "/oedo-vib";
+  for (const char* o : {"", "-novib", "-cut"}) std::filesystem::remove_all(out + o);
+  auto r = runBallast("oedometer --config " + cfg + " --out " + out);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("stage 2 'vibration'"), std::string::npos) << r.out;
+  const std::string summary = readFile(out + "/summary.json");
+  EXPECT_NE(summary.find("\"name\": \"vibration\""), std::string::npos);
+  EXPECT_NE(summary.find("\"settlement_at_100kN\": null"), std::string::npos) << summary;  // the peak is 2 kN
+  r = runBallast("oedometer --config " + cfg + " --out " + out + "-novib --no-vibration");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(r.out.find("'vibration'"), std::string::npos) << r.out;
+  r = runBallast("oedometer --config " + cut + " --out " + out + "-cut");
+  ASSERT_EQ(r.code, 0) << r.out;
+  for (const char* f : {"load_displacement.csv", "stress_volume.csv", "history.csv", "final.txt"})
+    EXPECT_EQ(readFile(out + "-novib/" + f), readFile(out + "-cut/" + f)) << f;
+  EXPECT_NE(readFile(out + "/final.txt"), readFile(out + "-cut/final.txt"));
+  r = runBallast("oedometer --restart " + out + "/restart.ckpt --no-vibration");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("--no-vibration: the parameters of a restarted run come from its checkpoint"), std::string::npos) << r.out;
+}
+
 TEST(OedometerCli, TheDefaultIsTheSoftPresetsScene) {
   // Without --preset or --config: the soft preset, compiled in from examples/oedometer/soft.toml; the run
   // folder keeps that scene, and the log the command-line change.

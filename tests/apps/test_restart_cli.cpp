@@ -163,7 +163,7 @@ TEST(RestartCli, OedometerRestartWithAReplacementSceneSaysSo) {
   std::ofstream(dir + "/other.toml") << readFile(BALLAST_SOURCE_DIR "/examples/cube-bounce.toml");
   r = runBallast("oedometer --restart " + out + "/restart.ckpt --config " + dir + "/other.toml");
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.out.find("cannot replace the scene of " + out + "/restart.ckpt: it has 1 stages, the run 3"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("cannot replace the scene of " + out + "/restart.ckpt: it has 1 stages, the run 4"), std::string::npos) << r.out;
 }
 
 TEST(RestartCli, ACrushingRunInterruptedAfterItsFirstSplitsEndsWithTheSameBits) {

@@ -16,11 +16,15 @@ RUN_FILES = ("history.csv", "final.txt", "load_displacement.csv", "stress_volume
 
 
 def mini_oedometer(path):
-    """The soft preset shrunk to 12 grains and short stages (as tests/apps/mini_oedometer.hpp)."""
+    """The soft preset shrunk to 12 grains and short stages, the vibration 2 ms at 1 kHz (as
+    tests/apps/mini_oedometer.hpp)."""
     s = open(source("examples", "oedometer", "soft.toml")).read()
     for a, b in [("count = 400", "count = 12"), ("height = 1.0 }", "height = 0.25 }"), ("time = 3.0\n", "time = 0.01\n"),
                  ("min_time = 0.25", "min_time = 0.005"), ("remove_above = 0.18", "remove_above = 0.1"),
-                 ("time = 1.0\n", "time = 0.002\n"), ("min_time = 0.02", "min_time = 0.001"), ("time = 0.5\n", "time = 0.004\n"),
+                 ("time = 1.0\n", "time = 0.002\n"), ("min_time = 0.02", "min_time = 0.001"),
+                 ("time = 1.4\n", "time = 0.004\n"), ("min_time = 0.42", "min_time = 0.003"),
+                 ("frequency = 50, duration = 0.4,", "frequency = 1000, duration = 0.002,"),
+                 ("frequency = 50, duration = 0.4,", "frequency = 1000, duration = 0.002,"), ("time = 0.5\n", "time = 0.004\n"),
                  ("times = [0.25]", "times = [0.002]"), ("amplitude = 1499750.0", "amplitude = 1750.0"),
                  ("duration = 0.5,", "duration = 0.004,"), ("points = 2500", "points = 100"),
                  ("peak_force = 1.5e6", "peak_force = 2000.0")]:
@@ -53,9 +57,9 @@ def test_oedometer_gives_the_commands_bytes_and_its_curves_as_arrays(work):
     assert (s["preset"], s["seed"], s["grains_placed"]) == ("soft", 1, 12)
     assert s["peak_displacement"] == pytest.approx(c["u"].min(), rel=1e-9)
     assert s["residual_displacement"] == pytest.approx(c["u"][-1], rel=1e-9)
-    assert [p["name"] for p in s["phases"]] == ["deposition", "settling", "loading"]
+    assert [p["name"] for p in s["phases"]] == ["deposition", "settling", "vibration", "loading"]
     h = run.history
-    assert h["stage"][-1] == 2 and h["step"][-1] == s["steps"]
+    assert h["stage"][-1] == 3 and h["step"][-1] == s["steps"]
     assert "loading" in run.log
     # The same scene stepped through a Simulation writes the same run folder.
     sim = ballast.Simulation(config, out=work / "sim", threads=2)

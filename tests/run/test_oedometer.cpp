@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 
 namespace ballast::run {
 namespace {
@@ -32,13 +33,39 @@ TEST(OedometerPresets, AreTheExampleScenesAndHoldThePapersParameters) {
     EXPECT_EQ(s.walls[2].spec.mass, 7800.0 * M_PI * 0.15 * 0.15 * 0.02);
     EXPECT_EQ(s.walls[2].enter, 1);
     EXPECT_TRUE(s.walls[2].onGrains);
-    ASSERT_EQ(s.stages.size(), 3u);
+    ASSERT_EQ(s.stages.size(), 4u);
     EXPECT_EQ(s.stages[0].stop.unbalanced, unbalanced[i]);
     EXPECT_EQ(s.stages[1].stop.unbalanced, unbalanced[i]);
     EXPECT_EQ(*s.stages[1].removeAbove, 0.18);
+    // The vibration table: floor and cylinder, 0.24 mm at 50 Hz for 20 periods from the stage's start,
+    // then rest under the same criterion.
+    const SceneStage& vib = s.stages[2];
+    EXPECT_EQ(vib.name, "vibration");
+    EXPECT_EQ(vib.stop.unbalanced, unbalanced[i]);
+    EXPECT_GT(*vib.minTime, 0.4);
+    ASSERT_EQ(vib.walls.size(), 2u);
+    for (const SceneStage::WallChange& c : vib.walls) {
+      ASSERT_TRUE(c.vibration);
+      EXPECT_EQ(c.vibration->u.f.kind, solver::TimeFunction::Kind::Vibration);
+      EXPECT_EQ(c.vibration->u.f.amplitude, 0.00024);
+      EXPECT_EQ(c.vibration->u.f.frequency, 50.0);
+      EXPECT_EQ(c.vibration->u.f.duration, 0.4);
+      EXPECT_TRUE(c.vibration->u.fromStage);
+      EXPECT_EQ(c.vibration->direction, geom::Vec3::UnitZ());
+    }
+    std::set<std::string> vibrating;
+    for (const SceneStage::WallChange& c : vib.walls) vibrating.insert(s.walls[c.wall].spec.name);
+    EXPECT_EQ(vibrating, (std::set<std::string>{"floor", "cylinder"}));
     EXPECT_EQ(s.report.kind, SceneReport::Kind::Oedometer);
     EXPECT_EQ(s.report.preset, name);
-    EXPECT_EQ(s.report.stage, 2);
+    EXPECT_EQ(s.report.stage, 3);
+    // --no-vibration: the paper's three stages.
+    SceneOverrides o;
+    o.noVibration = true;
+    const Scene plain = loadScene(file, o);
+    ASSERT_EQ(plain.stages.size(), 3u);
+    EXPECT_EQ(plain.stages[2].name, "loading");
+    EXPECT_EQ(plain.report.stage, 2);
   }
   EXPECT_THROW(oedometerPresetScene("squishy"), std::invalid_argument);
 }
@@ -61,6 +88,18 @@ TEST(LoadCurve, PeakResidualAndUnloadingStiffness) {
   EXPECT_NEAR(a.residualDisplacement, uPeak + peak / k2, 1e-15);
   EXPECT_NEAR(a.unloadingStiffness, k2, 1e-6 * k2);
   EXPECT_EQ(analyseLoadCurve({}, peak).unloadingStiffness, 0.0);
+  // |F| reaches 0.1 MN a tenth of the way up: u there is -0.1 MN / k1, between two samples.
+  EXPECT_NEAR(a.settlementAt100kN, 1e5 / k1, 1e-15);
+  LoadCurve low;
+  low.t = {0, 1}, low.F = {-10.0, -9e4}, low.u = {0, -1e-3}, low.reaction = {0, 0};
+  EXPECT_TRUE(std::isnan(analyseLoadCurve(low, 9e4).settlementAt100kN));
+}
+
+TEST(LoadCurve, SettlementAt100kNIsInterpolatedBetweenSamples) {
+  LoadCurve c;
+  c.t = {0, 1, 2}, c.F = {-250.0, -6e4, -1.4e5}, c.u = {0.0, -0.010, -0.014}, c.reaction = {0, 0, 0};
+  // Halfway from 60 kN to 140 kN: halfway from 10 mm to 14 mm.
+  EXPECT_NEAR(analyseLoadCurve(c, 1.4e5).settlementAt100kN, 0.012, 1e-15);
 }
 
 }  // namespace

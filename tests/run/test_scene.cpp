@@ -142,8 +142,50 @@ TEST(Scene, BadReferencesAndValuesAreErrors) {
   EXPECT_NE(errorOf(replaced("shape = 0", "shape = 4")).find("no shape 4"), std::string::npos);
   EXPECT_NE(errorOf(replaced("[grains]", "[grains]\nyade = \"/nonexistent/packing.txt\"")).find("/nonexistent/packing.txt"),
             std::string::npos);
+  // Vibrations: whole periods, positive numbers, known keys.
+  const auto vib = [](const std::string& table) {
+    return errorOf(replaced("[stages.walls.plate]", "[stages.walls.floor]\nvibration = " + table + "\n[stages.walls.plate]"));
+  };
+  EXPECT_EQ(vib("{ amplitude = 2e-4, frequency = 50, duration = 0.4 }"), "");
+  EXPECT_NE(vib("{ amplitude = 2e-4, frequency = 50, duration = 0.41 }")
+                .find("'stages[1].walls.floor.vibration.duration': must be a whole number of periods"),
+            std::string::npos);
+  EXPECT_NE(vib("{ amplitude = -2e-4, frequency = 50, duration = 0.4 }").find("'stages[1].walls.floor.vibration.amplitude': must be positive"),
+            std::string::npos);
+  EXPECT_NE(vib("{ amplitude = 2e-4, frequency = 0, duration = 0.4 }").find("vibration.frequency': must be positive"), std::string::npos);
+  EXPECT_NE(vib("{ amplitude = 2e-4, frequency = 50 }").find("missing number 'duration'"), std::string::npos);
+  EXPECT_NE(vib("{ amplitude = 2e-4, frequency = 50, duration = 0.4, direction = [0, 0, 0] }").find("vibration.direction': must not be zero"),
+            std::string::npos);
+  EXPECT_NE(vib("{ amplitude = 2e-4, frequency = 50, duration = 0.4, phase = 1 }").find("phase"), std::string::npos);
   const std::string syntax = errorOf(replaced("dt = 1e-6", "dt = = 1e-6"));
   EXPECT_NE(syntax.find("scene.toml:3:"), std::string::npos) << syntax;
+}
+
+TEST(Scene, VibrationsAreReadAndNoVibrationLeavesTheirStagesOut) {
+  const std::string text = replaced("[stages.walls.plate]",
+                                    "[stages.walls.floor]\nvibration = { amplitude = 1e-4, frequency = 20, duration = 0.1, "
+                                    "direction = [0, 0, 2], origin = \"stage\" }\n[stages.walls.plate]");
+  const Scene s = parseScene(text, "scene.toml", "");
+  ASSERT_EQ(s.stages.size(), 2u);
+  ASSERT_EQ(s.stages[1].walls.size(), 2u);
+  const auto& v = s.stages[1].walls[0].vibration;
+  ASSERT_TRUE(v);
+  EXPECT_EQ(v->u.f.kind, solver::TimeFunction::Kind::Vibration);
+  EXPECT_EQ(v->u.f.amplitude, 1e-4);
+  EXPECT_EQ(v->u.f.frequency, 20.0);
+  EXPECT_EQ(v->u.f.duration, 0.1);
+  EXPECT_TRUE(v->u.fromStage);
+  EXPECT_EQ(v->direction, Vec3::UnitZ());  // normalised
+  SceneOverrides o;
+  o.noVibration = true;
+  const Scene plain = parseScene(text, "scene.toml", "", o);
+  ASSERT_EQ(plain.stages.size(), 1u);
+  EXPECT_EQ(plain.stages[0].name, "drop");
+  // A wall's own vibration is dropped too.
+  const std::string own = replaced("normal = [0, 0, 1]\nmaterial = \"steel\"",
+                                   "normal = [0, 0, 1]\nmaterial = \"steel\"\nvibration = { amplitude = 1e-4, frequency = 20, duration = 0.1 }");
+  EXPECT_EQ(parseScene(own, "scene.toml", "").walls[0].spec.vibration.kind, solver::TimeFunction::Kind::Vibration);
+  EXPECT_EQ(parseScene(own, "scene.toml", "", o).walls[0].spec.vibration.kind, solver::TimeFunction::Kind::Constant);
 }
 
 TEST(Scene, YadeGrainsComeFromTheFileInWorldCoordinates) {

@@ -183,6 +183,70 @@ TEST(ContactLaw, VelocityDrivenWallMovesAtItsSpeed) {
   EXPECT_NEAR(sim.wall(0).spec.wall.point.z(), 0.0, 1e-9);
 }
 
+TEST(ContactLaw, AVibratingFloorFollowsItsSineAndCarriesAGrainInPhase) {
+  // A cube resting on a floor that vibrates at 20 Hz, 0.1 mm (peak acceleration 0.16 g, so the cube
+  // never lifts off): the floor's point is u(t) = A (1 - cos(2 pi f t)) after every step, the cube
+  // follows it, and the energy balance, the floor's work included, closes.
+  const double s = 0.04, A = 1e-4, f = 20.0;
+  SimulationOptions o;
+  o.damping = 0.0;
+  o.gravity = Vec3(0, 0, -9.81);
+  Simulation sim({box(Vec3(s, s, s))}, {material("m", 1.5e11, 1.5e6, 0.6, 2600)}, o);
+  WallSpec floor = planeWall(Vec3::Zero(), Vec3::UnitZ(), 0, "floor");
+  floor.vibration = TimeFunction::vibration(0.0, A, f, 0.0, 5.0 / f);
+  const int w = sim.addWall(floor);
+  GrainSpec g;
+  const double m = 2600 * s * s * s, k = 0.5 * 1.5e11 * s * s;
+  g.pose.t = Vec3(0, 0, 0.5 * s - m * 9.81 / k);  // at rest on the floor
+  sim.addGrain(g);
+  sim.setTimeStep(1e-6);
+  double maxPointError = 0.0, maxLag = 0.0, maxKinetic = 0.0, maxImbalance = 0.0;
+  const int steps = static_cast<int>(std::lround(5.0 / f / sim.dt()));
+  for (int i = 0; i < steps; ++i) {
+    sim.step();
+    const double u = A * (1.0 - std::cos(2.0 * std::numbers::pi * f * sim.time()));
+    maxPointError = std::max(maxPointError, std::abs(sim.wall(w).spec.wall.point.z() - u));
+    maxLag = std::max(maxLag, std::abs(sim.bodies().pose[0].t.z() - g.pose.t.z() - u));
+    maxKinetic = std::max(maxKinetic, sim.energy().kinetic);
+    maxImbalance = std::max(maxImbalance, std::abs(sim.energy().balance()));
+  }
+  EXPECT_LT(maxPointError, 1e-12);
+  EXPECT_LT(maxLag, 0.05 * A);  // the contact's compression changes with the acceleration only
+  // Five whole periods: the floor is back where it started, and it moves no more.
+  EXPECT_NEAR(sim.wall(w).spec.wall.point.z(), 0.0, 1e-12);
+  for (int i = 0; i < 100; ++i) sim.step();
+  EXPECT_EQ(sim.wall(w).spec.wall.point.z(), 0.0);
+  EXPECT_EQ(sim.wall(w).vibrationSpeed, 0.0);
+  // The floor's work goes into the cube's motion and its contact: the balance stays within 1 % of the
+  // largest kinetic energy (1.3e-5 J, at the floor's peak speed A 2 pi f).
+  EXPECT_GT(maxKinetic, 1e-5);
+  EXPECT_LT(maxImbalance, 0.01 * maxKinetic);
+}
+
+TEST(ContactLaw, AVibratingCylinderDragsATouchingGrainByFriction) {
+  // A cylinder moving up and down along its axis changes no overlap, but its speed enters the shear
+  // spring: a grain pressed against it (no gravity) is dragged vertically, its z velocity taking the
+  // cylinder's sign.
+  SimulationOptions o;
+  o.damping = 0.0;
+  Simulation sim({box(Vec3(0.04, 0.04, 0.04))}, {material("m", 1.5e11, 1.5e6, 0.6, 2600)}, o);
+  WallSpec c;
+  c.wall = contact::Wall::cylinder(Vec3::Zero(), 0.1, 0);
+  c.name = "cylinder";
+  c.vibration = TimeFunction::vibration(0.0, 1e-4, 50.0, 0.0, 0.02);
+  sim.addWall(c);
+  GrainSpec g;
+  g.pose.t = Vec3(0.1 - 0.02 + 1e-5, 0, 0);  // 10 um into the wall
+  g.blocked = BlockX;
+  sim.addGrain(g);
+  sim.setTimeStep(1e-6);
+  for (int i = 0; i < 2000; ++i) sim.step();  // a tenth of a period: the wall moves up
+  ASSERT_EQ(sim.wallContacts().size(), 1u);
+  EXPECT_GT(sim.wall(0).vibrationSpeed, 0.0);
+  EXPECT_GT(sim.bodies().velocity[0].z(), 0.0);
+  EXPECT_GT(sim.energy().friction + sim.energy().elasticShear, 0.0);
+}
+
 TEST(ContactLaw, ShearHistoriesAreRecycled) {
   // A cube bouncing repeatedly on the floor: each impact takes a slot and gives it back.
   SimulationOptions o;
@@ -219,6 +283,12 @@ TEST(TimeFunction, TablesAndPulses) {
   const TimeFunction c = TimeFunction::pulse(TimeFunction::Kind::Haversine, 0.0, 2.0, 0.0, 1.0);
   EXPECT_NEAR(c(0.5), 2.0, 1e-15);
   EXPECT_NEAR(c(0.25), 1.0, 1e-15);
+  const TimeFunction v = TimeFunction::vibration(0.0, 2e-4, 50.0, 1.0, 0.1);
+  EXPECT_DOUBLE_EQ(v(0.9), 0.0);
+  EXPECT_NEAR(v(1.005), 2e-4, 1e-15);  // a quarter period: the amplitude
+  EXPECT_NEAR(v(1.01), 4e-4, 1e-15);   // half: twice
+  EXPECT_NEAR(v(1.0999999), 0.0, 1e-12);  // five periods: back
+  EXPECT_DOUBLE_EQ(v(1.2), 0.0);
 }
 
 }  // namespace

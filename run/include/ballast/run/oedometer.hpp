@@ -9,6 +9,7 @@
 #include "ballast/run/report.hpp"
 
 #include <string>
+#include <limits>
 #include <vector>
 
 namespace ballast::run {
@@ -30,6 +31,8 @@ struct LoadCurveAnalysis {
   double peakDisplacement = 0.0;      // most negative u, m
   double residualDisplacement = 0.0;  // u at the end, m
   double unloadingStiffness = 0.0;    // N/m: slope of F against u on the unloading branch while |F| >= peakForce / 2
+  // -u where |F| first reaches 0.1 MN (linear between the two samples around it), m; NaN if it never does.
+  double settlementAt100kN = std::numeric_limits<double>::quiet_NaN();
 };
 
 // Least-squares slope from the sample of the largest |F| on, while |F| stays above half `peakForce`.

@@ -25,6 +25,13 @@ struct SceneFunction {
   bool fromStage = false;
 };
 
+// A wall's vibration: the displacement amplitude (1 - cos(2 pi frequency (t - start))) over `duration`
+// (whole periods), along a unit direction: from rest to rest, between 0 and twice the amplitude.
+struct SceneVibration {
+  SceneFunction u;
+  geom::Vec3 direction = geom::Vec3::UnitZ();
+};
+
 struct SceneStage {
   std::string name;
   int line = 0;
@@ -38,6 +45,7 @@ struct SceneStage {
     int wall = -1;
     std::optional<solver::WallMotion> motion;
     std::optional<SceneFunction> force, velocity;
+    std::optional<SceneVibration> vibration;
   };
   std::vector<WallChange> walls;
   // VTU/PVD snapshots of this stage: before its first step, after its last, at these times since its
@@ -92,6 +100,7 @@ struct GrainFill {
 struct SceneWall {
   solver::WallSpec spec;
   bool forceFromStage = false, velocityFromStage = false;  // their times count from the entry stage's start
+  bool vibrationFromStage = false;
   int enter = 0;           // the stage at whose start the wall is added
   bool onGrains = false;   // on entry, moved along its normal onto the grains' extreme vertex
 };
@@ -116,6 +125,7 @@ struct SceneOverrides {
   std::optional<std::uint64_t> seed;  // of every fill
   std::optional<int> grains;          // count of the (single) fill; its trials at least 50 per grain
   bool crushing = false;              // crushing on: the scene's [crushing], else defaultCrushing()
+  bool noVibration = false;           // stages in which a wall vibrates are left out
   bool operator==(const SceneOverrides&) const = default;
 };
 

@@ -1,6 +1,7 @@
 // Walls as solver bodies: a contact::Wall with a motion. A wall is fixed, moves at a prescribed speed
 // along its normal, or is driven along its normal by a force history with its own mass (the oedometer's
-// loading plate).
+// loading plate). Any wall, cylinders included, may also vibrate: a prescribed displacement u(t) along a
+// direction, added to its motion (a vibration table under the oedometer's mould).
 #pragma once
 
 #include "ballast/contact/walls.hpp"
@@ -30,6 +31,8 @@ struct WallSpec {
   TimeFunction velocity;         // Velocity motion: m/s along the normal
   bool gravity = true;           // Force motion: gravity acts on the wall's mass
   double damping = -1.0;         // Force motion: Cundall damping; < 0 uses the simulation's
+  TimeFunction vibration;        // displacement u(t), m, along vibrationDirection (constant 0: none)
+  Vec3 vibrationDirection = Vec3::UnitZ();  // unit
 };
 
 struct WallBody {
@@ -39,12 +42,18 @@ struct WallBody {
   double v = 0.0;               // velocity along the normal at t - dt/2
   Vec3 contactForce = Vec3::Zero();  // total force of the grains on the wall this step
   double appliedForce = 0.0;    // force(t) applied this step (Force motion)
+  double u = 0.0;               // vibration displacement along spec.vibrationDirection at t
+  double vibrationSpeed = 0.0;  // its rate over the last step (at t - dt/2)
+
+  // The wall's velocity where it touches a grain (rigid translation).
+  Vec3 velocity() const { return v * spec.wall.normal + vibrationSpeed * spec.vibrationDirection; }
 };
 
 // Advances the moving walls by one step of `dt` from time `time` (velocity-driven: the prescribed
 // velocity at mid-step; force-driven: leapfrog with Cundall damping `damping` unless the wall has its
-// own), adding their work and the force-driven walls' kinetic energy to `energy`. A wall that moved
-// gets its new point in `spec.wall.point`.
+// own), adding their work and the force-driven walls' kinetic energy to `energy`. A vibrating wall
+// moves by u(time + dt) - u(time) along its direction, and the grains' push against that motion is load
+// work. A wall that moved gets its new point in `spec.wall.point`.
 void moveWalls(std::vector<WallBody>& walls, double time, double dt, const Vec3& gravity, double damping,
                Energies& energy);
 
