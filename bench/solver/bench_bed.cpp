@@ -1,0 +1,84 @@
+// Cost per grain-step on wide beds (issue 16, goals 3 and 4): YADE's 241-grain packing tiled 1x1
+// (the packing's own box), 10x10 (24 100 grains) and 20x20 (96 400), built in memory
+// (../common/bed.hpp). Counters: the time to build the simulation, the first step (boxes, the broad
+// phase's full sort, every candidate pair without a cached plane), then per grain-step wall and
+// process CPU time over the iterations, the contacts, and the peak RSS of the process.
+//
+// The peak RSS is the process's: it is the bed's own only for the first benchmark a process runs, so
+// the largest bed is registered first (run one bed per process with --benchmark_filter to be sure).
+#include "../common/bed.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <ctime>
+
+namespace {
+
+using namespace ballast;
+using Clock = std::chrono::steady_clock;
+
+double seconds(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+double processCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+void BM_Bed(benchmark::State& state) {
+  const int tiles = static_cast<int>(state.range(0));
+  const int threads = static_cast<int>(state.range(1));
+  const auto tb = Clock::now();
+  auto sim = bench::bedScene(tiles, threads);
+  const double build = seconds(tb);
+  const auto tf = Clock::now();
+  sim->step();
+  const double first = seconds(tf);
+  const contact::PipelineStats firstStats = sim->detectionStats();
+  for (int i = 0; i < 5; ++i) sim->step();  // warm: pair caches, capacities
+  double contacts = 0, wallContacts = 0, candidates = 0, detect = 0, broad = 0, narrow = 0, walls = 0;
+  const double cpu0 = processCpuSeconds();
+  const auto t0 = Clock::now();
+  for (auto _ : state) {
+    sim->step();
+    const auto& st = sim->detectionStats();
+    broad += st.broadSeconds, narrow += st.narrowSeconds, walls += st.wallSeconds;
+    candidates += st.candidatePairs;
+    detect += sim->lastTimes()[solver::Stage::Detect];
+    contacts += static_cast<double>(sim->contacts().size());
+    wallContacts += static_cast<double>(sim->wallContacts().size());
+  }
+  const double wall = seconds(t0), cpu = processCpuSeconds() - cpu0;
+  const double n = static_cast<double>(state.iterations());
+  const double grains = sim->measures().grains;
+  state.counters["grains"] = grains;
+  state.counters["contacts"] = contacts / n;
+  state.counters["wall_contacts"] = wallContacts / n;
+  state.counters["candidate_pairs"] = candidates / n;
+  state.counters["build_s"] = build;
+  state.counters["first_step_s"] = first;
+  state.counters["first_broad_s"] = firstStats.broadSeconds;
+  state.counters["first_narrow_s"] = firstStats.narrowSeconds;
+  state.counters["first_walls_s"] = firstStats.wallSeconds;
+  state.counters["us_per_grain_step"] = 1e6 * wall / n / grains;
+  state.counters["cpu_us_per_grain_step"] = 1e6 * cpu / n / grains;
+  state.counters["detect_us_per_grain"] = 1e6 * detect / n / grains;
+  state.counters["broad_us_per_grain"] = 1e6 * broad / n / grains;
+  state.counters["narrow_us_per_grain"] = 1e6 * narrow / n / grains;
+  state.counters["walls_us_per_grain"] = 1e6 * walls / n / grains;
+  const double rss = bench::peakRssBytes();
+  state.counters["peak_rss_MB"] = rss / 1e6;
+  state.counters["rss_B_per_grain"] = rss / grains;
+}
+// Fixed iterations: ~1-3 s of stepping for each bed on 2 cores.
+BENCHMARK(BM_Bed)->ArgNames({"tiles", "threads"})->Args({20, 2})->Iterations(30)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Bed)->ArgNames({"tiles", "threads"})->Args({10, 2})->Iterations(100)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Bed)->ArgNames({"tiles", "threads"})->Args({1, 2})->Iterations(3000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Bed)->ArgNames({"tiles", "threads"})->Args({20, 1})->Iterations(20)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Bed)->ArgNames({"tiles", "threads"})->Args({10, 1})->Iterations(60)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Bed)->ArgNames({"tiles", "threads"})->Args({1, 1})->Iterations(2000)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();
