@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 
 namespace ballast::contact {
 namespace {
@@ -15,6 +16,72 @@ inline bool before(double va, std::uint32_t ta, double vb, std::uint32_t tb) {
 }
 
 inline BodyPair ordered(int a, int b) { return a < b ? BodyPair{a, b} : BodyPair{b, a}; }
+
+// Every pair of overlapping boxes among the present ids, sorted, found with a uniform grid (cells of
+// about the mean box size, each box listed in the cells it covers). A sweep along one axis of a wide,
+// flat bed keeps every box of a slice across the bed open: for 96 400 grains that was ~1000 open boxes
+// per box and a second of the first step; the grid tests a few dozen neighbours per box.
+void overlappingPairs(const std::vector<Aabb>& boxes, const std::vector<std::uint8_t>& present, std::vector<BodyPair>& out) {
+  out.clear();
+  const int nid = static_cast<int>(present.size());
+  Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
+  double extent = 0.0;
+  int n = 0;
+  for (int id = 0; id < nid; ++id)
+    if (present[id]) {
+      lo = lo.cwiseMin(boxes[id].lo);
+      hi = hi.cwiseMax(boxes[id].hi);
+      extent += (boxes[id].hi - boxes[id].lo).maxCoeff();
+      ++n;
+    }
+  if (n < 2) return;
+  const Vec3 span = hi - lo;
+  double cell = extent / n;
+  if (!(cell > 0.0)) cell = std::max(span.maxCoeff(), 1.0);
+  auto along = [&](int k) { return std::max(1.0, std::ceil(span[k] / cell)); };
+  while (along(0) * along(1) * along(2) > 4.0 * n) cell *= 1.25;  // at most ~4 cells per box
+  const int dims[3] = {static_cast<int>(along(0)), static_cast<int>(along(1)), static_cast<int>(along(2))};
+  const double inv = 1.0 / cell;
+  auto index = [&](double x, int k) {
+    const double t = (x - lo[k]) * inv;
+    if (!(t > 0.0)) return 0;
+    return t >= dims[k] ? dims[k] - 1 : static_cast<int>(t);
+  };
+  auto cellsOf = [&](int id, auto&& visit) {
+    const Aabb& b = boxes[id];
+    const int x0 = index(b.lo.x(), 0), x1 = index(b.hi.x(), 0), y0 = index(b.lo.y(), 1), y1 = index(b.hi.y(), 1);
+    const int z0 = index(b.lo.z(), 2), z1 = index(b.hi.z(), 2);
+    for (int z = z0; z <= z1; ++z)
+      for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x) visit((static_cast<size_t>(z) * dims[1] + y) * dims[0] + x);
+  };
+  // Cells as one sorted list (counting sort): start[c] .. start[c + 1] hold the ids in cell c.
+  const size_t ncells = static_cast<size_t>(dims[0]) * dims[1] * dims[2];
+  std::vector<int> start(ncells + 1, 0);
+  for (int id = 0; id < nid; ++id)
+    if (present[id]) cellsOf(id, [&](size_t c) { ++start[c + 1]; });
+  for (size_t c = 0; c < ncells; ++c) start[c + 1] += start[c];
+  std::vector<int> members(static_cast<size_t>(start[ncells]));
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  for (int id = 0; id < nid; ++id)
+    if (present[id]) cellsOf(id, [&](size_t c) { members[fill[c]++] = id; });
+  // Ids ascending; each box's partners (larger ids, once each) sorted: the list comes out sorted.
+  std::vector<int> seen(static_cast<size_t>(nid), -1), partners;
+  for (int id = 0; id < nid; ++id) {
+    if (!present[id]) continue;
+    partners.clear();
+    cellsOf(id, [&](size_t c) {
+      for (int k = start[c]; k < start[c + 1]; ++k) {
+        const int other = members[k];
+        if (other <= id || seen[other] == id) continue;
+        seen[other] = id;
+        if (boxes[id].overlaps(boxes[other])) partners.push_back(other);
+      }
+    });
+    std::sort(partners.begin(), partners.end());
+    for (int other : partners) out.push_back({id, other});
+  }
+}
 
 }  // namespace
 
@@ -94,30 +161,7 @@ void SweepAndPrune::rebuild() {
   }
   std::fill(inList_.begin(), inList_.end(), 0);
   for (int id = 0; id < static_cast<int>(present_.size()); ++id) inList_[id] = present_[id];
-  // Sweep along x keeping the open boxes; test y and z of each newly opened box against them.
-  pairs_.clear();
-  active_.clear();
-  activePos_.assign(present_.size(), -1);
-  for (const Endpoint& e : axes_[0]) {
-    const int id = static_cast<int>(e.tag >> 1);
-    if (e.tag & 1u) {
-      const int pos = activePos_[id];
-      activePos_[active_.back()] = pos;
-      active_[pos] = active_.back();
-      active_.pop_back();
-      activePos_[id] = -1;
-    } else {
-      const Aabb& b = boxes_[id];
-      for (int other : active_) {
-        const Aabb& o = boxes_[other];
-        if (b.lo.y() <= o.hi.y() && o.lo.y() <= b.hi.y() && b.lo.z() <= o.hi.z() && o.lo.z() <= b.hi.z())
-          pairs_.push_back(ordered(id, other));
-      }
-      activePos_[id] = static_cast<int>(active_.size());
-      active_.push_back(id);
-    }
-  }
-  std::sort(pairs_.begin(), pairs_.end());
+  overlappingPairs(boxes_, present_, pairs_);
   stats_.added = static_cast<int>(pairs_.size());
   ++version_;
 }

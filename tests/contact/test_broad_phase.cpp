@@ -132,5 +132,36 @@ TEST(SweepAndPrune, InsertEraseInTheSameStep) {
   EXPECT_EQ(sap.stats().swaps, 0u);
 }
 
+TEST(SweepAndPrune, RebuildOnAWideFlatBedMatchesBruteForce) {
+  // The rebuild finds its pairs with a grid: boxes of mixed sizes on a wide, thin bed, a few spanning
+  // much of it, a flat and a point-like one, ids with gaps; then a second rebuild (many insertions).
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> x(0.0, 3.0), z(0.0, 0.1), size(0.01, 0.08);
+  SweepAndPrune sap;
+  std::map<int, Aabb> boxes;
+  auto add = [&](int id, const Aabb& b) {
+    boxes[id] = b;
+    sap.insert(id, b);
+  };
+  for (int id = 0; id < 3000; id += 1 + id % 3) {
+    const Vec3 c(x(rng), x(rng), z(rng)), h(size(rng), size(rng), size(rng));
+    add(id, {c - 0.5 * h, c + 0.5 * h});
+  }
+  add(5001, {Vec3(0.5, -1.0, 0.0), Vec3(2.5, 4.0, 0.05)});  // spans many cells
+  add(5002, {Vec3(1.0, 1.0, 0.05), Vec3(1.5, 1.0, 0.05)});  // flat
+  add(5003, {Vec3(2.0, 2.0, 0.02), Vec3(2.0, 2.0, 0.02)});  // a point
+  add(5004, {Vec3(1.96, 1.97, 0.0), Vec3(2.0, 2.0, 0.02)});  // touches the point at its corner
+  sap.update();
+  EXPECT_TRUE(sap.stats().rebuilt);
+  expectSame(sap, boxes, 0);
+  for (int id = 6000; id < 8000; ++id) {
+    const Vec3 c(x(rng), x(rng), z(rng)), h(size(rng), size(rng), size(rng));
+    add(id, {c - 0.5 * h, c + 0.5 * h});
+  }
+  sap.update();
+  EXPECT_TRUE(sap.stats().rebuilt);
+  expectSame(sap, boxes, 1);
+}
+
 }  // namespace
 }  // namespace ballast::contact

@@ -2,7 +2,8 @@
 // endpoints of every body are kept sorted on each axis, and an insertion sort after each step finds the
 // few endpoints that crossed. A min endpoint passing a max endpoint may start an overlap, a max passing a
 // min may end one; each such event checks the two full boxes, so the pair list equals the set of
-// overlapping boxes after every update(). A large batch of insertions (the first step) rebuilds instead.
+// overlapping boxes after every update(). A large batch of insertions (the first step) rebuilds instead:
+// the lists are sorted and the pairs found with a uniform grid (a sweep of a wide bed is quadratic).
 #pragma once
 
 #include "ballast/contact/aabb.hpp"
@@ -62,7 +63,6 @@ class SweepAndPrune {
   std::vector<Endpoint> axes_[3];
   std::vector<int> inserted_, erased_;
   std::vector<BodyPair> pairs_, next_, added_, removed_;
-  std::vector<int> active_, activePos_;  // rebuild sweep
   int count_ = 0;
   bool valuesDirty_ = false;
   std::uint64_t version_ = 0;
