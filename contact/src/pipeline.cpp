@@ -90,6 +90,7 @@ void ContactPipeline::setWorkers(WorkerPool* pool) {
   const size_t n = pool ? static_cast<size_t>(pool->size()) : 1;
   narrowWs_.resize(n);
   wallWs_.resize(n);
+  wallHits_.resize(n);
 }
 
 void ContactPipeline::update(std::span<const geom::Pose> poses) {
@@ -137,51 +138,60 @@ void ContactPipeline::update(std::span<const geom::Pose> poses) {
   const auto t1 = Clock::now();
   syncPairs();
   stats_.candidatePairs = static_cast<int>(pairs_.size());
-  if (results_.size() < pairs_.size()) results_.resize(pairs_.size() + pairs_.size() / 4);
-  // Parallel part: every pair writes only its own state and result slot.
+  if (results_.size() < pairs_.size()) {
+    results_.resize(pairs_.size() + pairs_.size() / 4);
+    outcomes_.resize(results_.size());
+  }
+  // Parallel part: every pair writes only its own state, outcome byte and (when touching) result slot.
   auto narrow = [&](int begin, int end, int worker) {
     NarrowPhaseWorkspace& ws = narrowWs_[worker];
     for (int i = begin; i < end; ++i) {
       Pair& p = pairs_[i];
-      PairResult& r = results_[i];
-      r.wasTouching = p.state.touching;
-      r.outcome = collide(shapes_[bodies_[p.key.a].shape], poses[p.key.a], shapes_[bodies_[p.key.b].shape],
-                          poses[p.key.b], p.state, ws, r.g, options_.narrow);
+      const bool wasTouching = p.state.touching;
+      const NarrowOutcome o = collide(shapes_[bodies_[p.key.a].shape], poses[p.key.a], shapes_[bodies_[p.key.b].shape],
+                                      poses[p.key.b], p.state, ws, results_[i], options_.narrow);
+      outcomes_[i] = static_cast<std::uint8_t>(static_cast<unsigned>(o) | (wasTouching ? kWasTouching : 0u));
     }
   };
   const int npairs = static_cast<int>(pairs_.size());
   if (pool_) pool_->forChunks(npairs, 16, narrow);
   else narrow(0, npairs, 0);
-  // Serial part, in pair order: the contact list and the ended list.
+  // Serial part, in pair order: the contact list and the ended list. It reads one byte per pair and
+  // the pair itself only when it touches or has just ended: on a big bed these loops are memory-bound.
+  int outcomeCount[4] = {0, 0, 0, 0};
   for (int i = 0; i < npairs; ++i) {
-    Pair& p = pairs_[i];
-    PairResult& r = results_[i];
-    if (r.outcome == NarrowOutcome::Touching) {
-      r.g.a = p.key.a;
-      r.g.b = p.key.b;
-      r.g.isWall = false;
-      contacts_.push_back(r.g);
+    const unsigned o = outcomes_[i];
+    const auto outcome = static_cast<NarrowOutcome>(o & ~kWasTouching);
+    ++outcomeCount[static_cast<int>(outcome)];
+    if (outcome == NarrowOutcome::Touching) {
+      const Pair& p = pairs_[i];
+      ContactGeometry& g = results_[i];
+      g.a = p.key.a;
+      g.b = p.key.b;
+      g.isWall = false;
+      contacts_.push_back(g);
       contactPair_.push_back(i);
-      continue;
-    }
-    if (r.outcome == NarrowOutcome::CachedWitness) ++stats_.cachedWitness;
-    else if (r.outcome == NarrowOutcome::NewWitness) ++stats_.newWitness;
-    else ++stats_.zeroVolume;
-    if (r.wasTouching) {
+    } else if (o & kWasTouching) {
+      Pair& p = pairs_[i];
       ended_.push_back({p.key.a, p.key.b, false, p.state.shearSlot});
       p.state.shearSlot = -1;
     }
   }
+  stats_.cachedWitness = outcomeCount[static_cast<int>(NarrowOutcome::CachedWitness)];
+  stats_.newWitness = outcomeCount[static_cast<int>(NarrowOutcome::NewWitness)];
+  stats_.zeroVolume = outcomeCount[static_cast<int>(NarrowOutcome::ZeroVolume)];
   stats_.touchingPairs = static_cast<int>(contacts_.size());
   stats_.narrowSeconds = secondsSince(t1);
 
   const auto t2 = Clock::now();
   const int nids = static_cast<int>(ids_.size());
-  // All grain-wall overlaps in one parallel region (one dispatch per step, not one per wall), then
-  // the contacts in (wall, body) order.
-  const size_t nres = static_cast<size_t>(nids) * static_cast<size_t>(nw);
-  if (wallResults_.size() < nres) wallResults_.resize(nres);
+  // All grain-wall overlaps in one parallel region (one dispatch per step, not one per wall). Each
+  // worker lists only the (wall, body) entries that touch now or touched before, in its chunks; the
+  // lists are then put in (wall, body) order, so the contacts and ended lists come out as one serial
+  // pass over every (wall, body) would give them, without storing an overlap per (wall, body).
+  for (auto& list : wallHits_) list.clear();
   auto overlap = [&](int begin, int end, int worker) {
+    auto& hits = wallHits_[worker];
     for (int k = begin; k < end; ++k) {
       const int id = ids_[k];
       const Body& body = bodies_[id];
@@ -189,7 +199,8 @@ void ContactPipeline::update(std::span<const geom::Pose> poses) {
         const Wall& wall = walls_[w];
         WallOverlap ov;
         if (mayTouch(wall, poses[id], body.radius)) ov = wallOverlap(shapes_[body.shape], poses[id], wall, wallWs_[worker]);
-        wallResults_[static_cast<size_t>(w) * nids + k] = ov;
+        if (ov.volume > 0.0 || wallStates_[static_cast<size_t>(id) * nw + w].touching)
+          hits.push_back({static_cast<std::int64_t>(w) * nids + k, ov});
       }
     }
   };
@@ -197,31 +208,33 @@ void ContactPipeline::update(std::span<const geom::Pose> poses) {
     if (pool_) pool_->forChunks(nids, 8, overlap);
     else overlap(0, nids, 0);
   }
-  for (int w = 0; w < nw; ++w) {
-    for (int k = 0; k < nids; ++k) {
-      const int id = ids_[k];
-      const WallOverlap& ov = wallResults_[static_cast<size_t>(w) * nids + k];
-      const size_t si = static_cast<size_t>(id) * nw + w;
-      WallState& s = wallStates_[si];
-      if (ov.volume > 0.0) {
-        s.age = s.touching ? s.age + 1 : 0;
-        ContactGeometry c;
-        c.a = w;
-        c.b = id;
-        c.isWall = true;
-        c.isNew = !s.touching;
-        c.age = s.age;
-        c.shearSlot = s.shearSlot;
-        c.volume = ov.volume;
-        c.point = ov.centroid;
-        c.normal = ov.normal;
-        s.touching = true;
-        wallContacts_.push_back(c);
-        wallContactState_.push_back(static_cast<int>(si));
-      } else if (s.touching) {
-        ended_.push_back({w, id, true, s.shearSlot});
-        s = {};
-      }
+  wallMerged_.clear();
+  for (const auto& list : wallHits_) wallMerged_.insert(wallMerged_.end(), list.begin(), list.end());
+  std::sort(wallMerged_.begin(), wallMerged_.end(), [](const WallHit& x, const WallHit& y) { return x.index < y.index; });
+  for (const WallHit& hit : wallMerged_) {
+    const int w = static_cast<int>(hit.index / nids), k = static_cast<int>(hit.index % nids);
+    const int id = ids_[k];
+    const WallOverlap& ov = hit.overlap;
+    const size_t si = static_cast<size_t>(id) * nw + w;
+    WallState& s = wallStates_[si];
+    if (ov.volume > 0.0) {
+      s.age = s.touching ? s.age + 1 : 0;
+      ContactGeometry c;
+      c.a = w;
+      c.b = id;
+      c.isWall = true;
+      c.isNew = !s.touching;
+      c.age = s.age;
+      c.shearSlot = s.shearSlot;
+      c.volume = ov.volume;
+      c.point = ov.centroid;
+      c.normal = ov.normal;
+      s.touching = true;
+      wallContacts_.push_back(c);
+      wallContactState_.push_back(static_cast<int>(si));
+    } else if (s.touching) {
+      ended_.push_back({w, id, true, s.shearSlot});
+      s = {};
     }
   }
   stats_.wallContacts = static_cast<int>(wallContacts_.size());

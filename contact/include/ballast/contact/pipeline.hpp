@@ -136,16 +136,19 @@ class ContactPipeline {
   std::vector<ContactGeometry> contacts_, wallContacts_;
   std::vector<int> contactPair_, wallContactState_;
   std::vector<EndedContact> ended_;
-  struct PairResult {
-    NarrowOutcome outcome = NarrowOutcome::CachedWitness;
-    bool wasTouching = false;
-    ContactGeometry g;
+  // A (wall, body) entry that touches now or touched last step: index wall * ids + position in ids_.
+  struct WallHit {
+    std::int64_t index;
+    WallOverlap overlap;
   };
+  static constexpr unsigned kWasTouching = 0x80;  // outcome byte: the pair touched in the last step
   WorkerPool* pool_ = nullptr;
   std::vector<NarrowPhaseWorkspace> narrowWs_{1};  // one per worker
   std::vector<WallWorkspace> wallWs_{1};
-  std::vector<PairResult> results_;     // aligned with pairs_
-  std::vector<WallOverlap> wallResults_;  // aligned with ids_, for the wall being processed
+  std::vector<ContactGeometry> results_;  // aligned with pairs_; written for touching pairs only
+  std::vector<std::uint8_t> outcomes_;    // aligned with pairs_: NarrowOutcome | kWasTouching
+  std::vector<std::vector<WallHit>> wallHits_{1};  // one per worker
+  std::vector<WallHit> wallMerged_;
   PipelineStats stats_;
 };
 
