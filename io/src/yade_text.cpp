@@ -4,49 +4,60 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstdint>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
 #include <limits>
 #include <map>
 #include <sstream>
+#include <string_view>
 
 namespace ballast::io {
 namespace {
 
-// Splits the text into non-comment, non-blank lines, keeping their numbers for messages.
+// Splits the text into non-comment, non-blank lines, keeping their numbers for messages. Lines are
+// views into the text (it outlives the parse): a 100 000-grain file has millions of them, and a string
+// stream per line cost more than the hulls.
 struct Lines {
-  std::vector<std::pair<int, std::string>> rows;
+  std::vector<std::pair<int, std::string_view>> rows;
   size_t next = 0;
   int total = 0;  // lines in the text: where an unexpected end of file is reported
 };
 
+// As std::getline splits: at every '\n'; a last line without one counts, an empty end does not.
 Lines splitLines(const std::string& text) {
   Lines l;
-  std::istringstream in(text);
-  std::string line;
+  const std::string_view all(text);
   int number = 0;
-  while (std::getline(in, line)) {
+  size_t pos = 0;
+  while (pos < all.size()) {
+    const size_t nl = all.find('\n', pos);
+    const std::string_view line = all.substr(pos, nl == std::string_view::npos ? std::string_view::npos : nl - pos);
+    pos = nl == std::string_view::npos ? all.size() : nl + 1;
     ++number;
     const size_t first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos || line[first] == '#') continue;
+    if (first == std::string_view::npos || line[first] == '#') continue;
     l.rows.emplace_back(number, line);
   }
   l.total = std::max(number, 1);
   return l;
 }
 
-// Whitespace-separated tokens of one line.
-std::vector<std::string> tokens(const std::string& line) {
-  std::vector<std::string> t;
-  std::istringstream in(line);
-  std::string s;
-  while (in >> s) t.push_back(s);
-  return t;
+// Whitespace-separated tokens of one line (the characters operator>> skips in the C locale), into `t`.
+void tokens(std::string_view line, std::vector<std::string_view>& t) {
+  constexpr std::string_view space = " \t\n\v\f\r";
+  t.clear();
+  size_t pos = line.find_first_not_of(space);
+  while (pos != std::string_view::npos) {
+    const size_t end = line.find_first_of(space, pos);
+    t.push_back(line.substr(pos, end == std::string_view::npos ? std::string_view::npos : end - pos));
+    pos = end == std::string_view::npos ? end : line.find_first_not_of(space, end);
+  }
 }
 
 template <typename T>
-bool parseNumber(const std::string& s, T& v) {
+bool parseNumber(std::string_view s, T& v) {
   const char* end = s.data() + s.size();
   auto [ptr, ec] = std::from_chars(s.data(), end, v);
   return ec == std::errc() && ptr == end;
@@ -57,28 +68,44 @@ constexpr long maxVertices = 100000, maxFaces = 200000;
 // The faces must close a surface: every edge joins exactly two faces that run it in opposite
 // directions, and every vertex is on a face. A wrong count in a header usually shows up here, as the
 // next polyhedron's lines are taken for faces (or faces for vertices).
+// True when every directed edge appears once and its reverse too: the check below in one sort, without
+// a map (the common case, a well-formed file; the map finds the offending face for the message).
+bool edgesClose(const YadePolyhedron& p) {
+  std::vector<std::uint64_t> keys;
+  for (const auto& face : p.faces)
+    for (size_t i = 0; i < face.size(); ++i)
+      keys.push_back(static_cast<std::uint64_t>(face[i]) << 32 | static_cast<std::uint32_t>(face[(i + 1) % face.size()]));
+  std::sort(keys.begin(), keys.end());
+  if (std::adjacent_find(keys.begin(), keys.end()) != keys.end()) return false;
+  for (std::uint64_t k : keys)
+    if (!std::binary_search(keys.begin(), keys.end(), (k << 32) | (k >> 32))) return false;
+  return true;
+}
+
 void checkSurface(const YadePolyhedron& p, const std::string& name) {
   const std::string poly = "polyhedron " + std::to_string(p.id) + " (header line " + std::to_string(p.line) + "): ";
   std::map<std::pair<int, int>, size_t> directed;  // (from, to) -> face
-  for (size_t f = 0; f < p.faces.size(); ++f) {
-    const auto& face = p.faces[f];
-    for (size_t i = 0; i < face.size(); ++i) {
-      const int a = face[i], b = face[(i + 1) % face.size()];
-      const auto [it, fresh] = directed.emplace(std::make_pair(a, b), f);
-      if (!fresh)
-        throw InputError(name, p.faceLines[f],
-                         poly + "this face and the face on line " + std::to_string(p.faceLines[it->second]) +
-                             " both run edge " + std::to_string(a) + "->" + std::to_string(b) +
-                             " the same way: faces must be listed all counter-clockwise (or all clockwise) and "
-                             "each edge shared by two faces");
+  if (!edgesClose(p)) {  // some edge is wrong: find the first, as the messages name it
+    for (size_t f = 0; f < p.faces.size(); ++f) {
+      const auto& face = p.faces[f];
+      for (size_t i = 0; i < face.size(); ++i) {
+        const int a = face[i], b = face[(i + 1) % face.size()];
+        const auto [it, fresh] = directed.emplace(std::make_pair(a, b), f);
+        if (!fresh)
+          throw InputError(name, p.faceLines[f],
+                           poly + "this face and the face on line " + std::to_string(p.faceLines[it->second]) +
+                               " both run edge " + std::to_string(a) + "->" + std::to_string(b) +
+                               " the same way: faces must be listed all counter-clockwise (or all clockwise) and "
+                               "each edge shared by two faces");
+      }
     }
+    for (const auto& [edge, f] : directed)
+      if (!directed.count({edge.second, edge.first}))
+        throw InputError(name, p.faceLines[f],
+                         poly + "edge " + std::to_string(edge.first) + "-" + std::to_string(edge.second) +
+                             " of this face is on no other face: the faces do not close the polyhedron (is the face "
+                             "count in the header right?)");
   }
-  for (const auto& [edge, f] : directed)
-    if (!directed.count({edge.second, edge.first}))
-      throw InputError(name, p.faceLines[f],
-                       poly + "edge " + std::to_string(edge.first) + "-" + std::to_string(edge.second) +
-                           " of this face is on no other face: the faces do not close the polyhedron (is the face "
-                           "count in the header right?)");
   std::vector<char> used(p.vertices.size(), 0);
   for (const auto& face : p.faces)
     for (int k : face) used[k] = 1;
@@ -93,13 +120,14 @@ void checkSurface(const YadePolyhedron& p, const std::string& name) {
 std::vector<YadePolyhedron> parseYadeText(const std::string& text, const std::string& name) {
   Lines lines = splitLines(text);
   std::vector<YadePolyhedron> out;
+  std::vector<std::string_view> h, t;  // tokens of the current line, reused
   while (lines.next < lines.rows.size()) {
     const auto& [headerLine, header] = lines.rows[lines.next++];
-    const auto h = tokens(header);
+    tokens(header, h);
     YadePolyhedron p;
     long nv = 0, nf = 0;
     if (h.size() != 3 || !parseNumber(h[0], p.id) || !parseNumber(h[1], nv) || !parseNumber(h[2], nf))
-      throw InputError(name, headerLine, "expected a polyhedron header 'id nvertices nfaces', got '" + header + "'");
+      throw InputError(name, headerLine, "expected a polyhedron header 'id nvertices nfaces', got '" + std::string(header) + "'");
     if (nv < 4) throw InputError(name, headerLine, "a polyhedron needs at least 4 vertices, header says " + std::to_string(nv));
     if (nf < 4) throw InputError(name, headerLine, "a polyhedron needs at least 4 faces, header says " + std::to_string(nf));
     if (nv > maxVertices || nf > maxFaces)
@@ -122,10 +150,10 @@ std::vector<YadePolyhedron> parseYadeText(const std::string& text, const std::st
                              std::to_string(headerLine) + "): expected " + std::to_string(nv) + " vertices, found " +
                              std::to_string(i));
       const auto& [ln, row] = lines.rows[lines.next++];
-      const auto t = tokens(row);
+      tokens(row, t);
       geom::Vec3 v;
       if (t.size() != 3 || !parseNumber(t[0], v.x()) || !parseNumber(t[1], v.y()) || !parseNumber(t[2], v.z()))
-        throw InputError(name, ln, "expected a vertex 'x y z', got '" + row + "'" + of("vertex", i, nv));
+        throw InputError(name, ln, "expected a vertex 'x y z', got '" + std::string(row) + "'" + of("vertex", i, nv));
       if (!v.allFinite()) throw InputError(name, ln, "vertex coordinate is not finite" + of("vertex", i, nv));
       p.vertices.push_back(v);
       p.vertexLines.push_back(ln);
@@ -137,17 +165,17 @@ std::vector<YadePolyhedron> parseYadeText(const std::string& text, const std::st
                              std::to_string(headerLine) + "): expected " + std::to_string(nf) + " faces, found " +
                              std::to_string(i));
       const auto& [ln, row] = lines.rows[lines.next++];
-      const auto t = tokens(row);
+      tokens(row, t);
       if (t.size() < 3)
-        throw InputError(name, ln, "a face needs at least 3 vertex indices, got '" + row + "'" + of("face", i, nf));
+        throw InputError(name, ln, "a face needs at least 3 vertex indices, got '" + std::string(row) + "'" + of("face", i, nf));
       std::vector<int> face;
       for (const auto& s : t) {
         int k = 0;
-        if (!parseNumber(s, k)) throw InputError(name, ln, "expected vertex indices, got '" + s + "'" + of("face", i, nf));
+        if (!parseNumber(s, k)) throw InputError(name, ln, "expected vertex indices, got '" + std::string(s) + "'" + of("face", i, nf));
         if (k < 0 || k >= nv)
-          throw InputError(name, ln, "vertex index " + s + " out of range 0.." + std::to_string(nv - 1) + of("face", i, nf));
+          throw InputError(name, ln, "vertex index " + std::string(s) + " out of range 0.." + std::to_string(nv - 1) + of("face", i, nf));
         if (std::find(face.begin(), face.end(), k) != face.end())
-          throw InputError(name, ln, "vertex index " + s + " appears twice in one face" + of("face", i, nf));
+          throw InputError(name, ln, "vertex index " + std::string(s) + " appears twice in one face" + of("face", i, nf));
         face.push_back(k);
       }
       p.faces.push_back(std::move(face));
