@@ -5,7 +5,12 @@
 #include "ballast/io/shape_library.hpp"
 #include "ballast/io/yade_text.hpp"
 
+#include "ballast/base/worker_pool.hpp"
+
+#include <algorithm>
+#include <exception>
 #include <limits>
+#include <thread>
 
 namespace ballast::run {
 
@@ -73,19 +78,40 @@ void Parser::grains(Table& root) {
     if (tol > 1e-3) t.fail(*g->get("merge_tolerance"), "merge_tolerance", "must be at most 1e-3 (a relative tolerance)");
     const std::string path = existing(t, "yade", *yade);
     nested(t, "yade", [&] {
-      for (const io::YadePolyhedron& p : io::readYadeText(path)) {
-        geom::PrincipalShape ps;
-        const geom::ConvexPolyhedron hull = io::toConvexPolyhedron(p, path, tol);
-        try {
-          ps = geom::toPrincipalFrame(hull);
-        } catch (const geom::GeomError& e) {
-          throw InputError(path, p.line, std::string("polyhedron ") + std::to_string(p.id) + ": " + e.what());
+      std::vector<io::YadePolyhedron> polys = io::readYadeText(path);
+      // Hulls and principal frames are independent per polyhedron and most of a big file's load: made
+      // on all cores, each into its own slot; the first failure in file order is reported, as before.
+      const int n = static_cast<int>(polys.size());
+      std::vector<geom::PrincipalShape> made(polys.size());
+      std::vector<std::exception_ptr> failed(polys.size());
+      auto make = [&](int begin, int end, int) {
+        for (int i = begin; i < end; ++i) {
+          try {
+            const io::YadePolyhedron& p = polys[i];
+            const geom::ConvexPolyhedron hull = io::toConvexPolyhedron(p, path, tol);
+            try {
+              made[i] = geom::toPrincipalFrame(hull);
+            } catch (const geom::GeomError& e) {
+              throw InputError(path, p.line, std::string("polyhedron ") + std::to_string(p.id) + ": " + e.what());
+            }
+            polys[i] = {};  // done with it: a smaller heap keeps the allocator fast for the hulls still to come
+          } catch (...) {
+            failed[i] = std::current_exception();
+          }
         }
+      };
+      constexpr int kChunk = 64;
+      const int threads = n > 4 * kChunk ? static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 8u)) : 1;
+      WorkerPool pool(threads);
+      pool.forChunks(n, kChunk, make);
+      scene.shapes.reserve(scene.shapes.size() + polys.size());
+      for (int i = 0; i < n; ++i) {
+        if (failed[i]) std::rethrow_exception(failed[i]);
         solver::GrainSpec s;
         s.shape = static_cast<int>(scene.shapes.size());
         s.material = mat;
-        s.pose = ps.placed;
-        scene.shapes.push_back(std::move(ps.shape));
+        s.pose = made[i].placed;
+        scene.shapes.push_back(std::move(made[i].shape));
         scene.grains.push_back(s);
       }
     });
