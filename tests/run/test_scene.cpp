@@ -1,6 +1,7 @@
 // Scene files: a valid scene builds and runs; unknown keys, wrong types and bad references are errors
 // naming the key and the line.
 #include "ballast/base/files.hpp"
+#include "ballast/io/yade_text.hpp"
 #include "ballast/run/runner.hpp"
 
 #include <gtest/gtest.h>
@@ -158,6 +159,54 @@ TEST(Scene, YadeGrainsComeFromTheFileInWorldCoordinates) {
     EXPECT_LT(std::abs(g.pose.t.x()), 0.15);
     EXPECT_GT(g.pose.t.z(), 0.0);
   }
+}
+
+// Big YADE files are hulled on all cores (over 256 polyhedra): the shapes and poses must be those of
+// the serial reading, and an error must name the first bad polyhedron in file order.
+TEST(Scene, ManyYadeGrainsMatchTheSerialReadingAndReportTheFirstError) {
+  const std::string data = BALLAST_DATA_DIR;
+  const std::vector<io::YadePolyhedron> one = io::readYadeText(data + "/yade-packing-241.txt");
+  std::vector<io::YadePolyhedron> many;
+  for (int copy = 0; copy < 3; ++copy)
+    for (io::YadePolyhedron p : one) {
+      p.id = static_cast<int>(many.size());
+      for (geom::Vec3& v : p.vertices) v.x() += 0.3 * copy;
+      many.push_back(std::move(p));
+    }
+  const std::string dir = std::filesystem::temp_directory_path().string();
+  const std::string file = dir + "/ballast-test-many-yade.txt";
+  io::writeYadeText(file, many);
+  const std::string scene = replaced("[grains]\n[[grains.box]]\nsize = [0.04, 0.04, 0.04]\n[[grains.place]]\nshape = 0\nmaterial = \"ballast\"\nposition = [0, 0, 0.0201]\n",
+                                     "[grains]\nyade = \"" + file + "\"\n");
+  const Scene s = parseScene(scene, "scene.toml", dir);
+  const std::vector<io::YadePolyhedron> back = io::readYadeText(file);
+  ASSERT_EQ(s.shapes.size(), back.size());
+  for (size_t i = 0; i < back.size(); ++i) {
+    const geom::PrincipalShape ps = geom::toPrincipalFrame(io::toConvexPolyhedron(back[i], file, 1e-7));
+    ASSERT_EQ(s.shapes[i].vertices, ps.shape.vertices) << i;
+    ASSERT_EQ(s.shapes[i].faceVertices, ps.shape.faceVertices) << i;
+    ASSERT_EQ(s.grains[i].pose.t, ps.placed.t) << i;
+    ASSERT_EQ(s.grains[i].pose.q.coeffs(), ps.placed.q.coeffs()) << i;
+  }
+  // Two flat polyhedra (coplanar vertices), in different chunks: the first one is reported.
+  auto flat = [](int id) {
+    io::YadePolyhedron p;
+    p.id = id;
+    p.vertices = {{0, 0, 0}, {0.01, 0, 0}, {0, 0.01, 0}, {0.01, 0.01, 0}};
+    p.faces = {{0, 1, 2}, {0, 3, 1}, {1, 3, 2}, {2, 3, 0}};
+    return p;
+  };
+  many[400] = flat(400);
+  many[650] = flat(650);
+  io::writeYadeText(file, many);
+  std::string message;
+  try {
+    parseScene(scene, "scene.toml", dir);
+  } catch (const InputError& e) {
+    message = e.what();
+  }
+  std::filesystem::remove(file);
+  EXPECT_NE(message.find("polyhedron 400"), std::string::npos) << message;
 }
 
 }  // namespace
