@@ -14,8 +14,9 @@ void addOedometerCommand(CLI::App& app, int& exitCode) {
   auto* cmd = app.add_subcommand(
       "oedometer",
       "The paper's large oedometer test: ~400 Voronoi grains placed in a 300 mm steel cylinder, free fall under\n"
-      "5 g with friction 0.1 rad, trim at 0.18 m, steel plate with 250 N, settling, then a half-sine load up to\n"
-      "1.5 MN and back over 0.5 s. Runs the scene of a preset (examples/oedometer/PRESET.toml, built in) or of\n"
+      "5 g with friction 0.1 rad, trim at 0.18 m, steel plate with 250 N, settling, vibration of the floor and\n"
+      "cylinder (0.24 mm at 50 Hz for 20 periods, then rest; --no-vibration: the paper's run without it), then a\n"
+      "half-sine load up to 1.5 MN and back over 0.5 s. Runs the scene of a preset (examples/oedometer/PRESET.toml, built in) or of\n"
       "--config FILE (a copy of one, edited), exactly as `ballast run` runs it. Writes load_displacement.csv\n"
       "(t, F, u, plate_reaction), stress_volume.csv (t, sigma, V/V0), summary.json, fig4_load_displacement.png\n"
       "and fig5_stress_volume.png (the paper's Fig. 4 and 5), oedometer.log, history.csv, final.txt, a copy of\n"
