@@ -49,7 +49,7 @@ std::string pathOr(const py::object& o) {
 void bindCommand(py::module_& m) {
   m.def("_execute", [](const std::string& command, const py::object& scene, const std::string& preset, const py::object& restart,
                        const py::object& out, int threads, const py::object& seed, const py::object& grains,
-                       const py::object& checkpoint, std::int64_t every, double minutes, bool progress) {
+                       const py::object& checkpoint, std::int64_t every, double minutes, bool progress, bool noVibration) {
           run::RunRequest q;
           q.command = command;
           q.scene = pathOr(scene);
@@ -58,7 +58,7 @@ void bindCommand(py::module_& m) {
           q.out = pathOr(out);
           q.defaultOut = command == "oedometer" ? "oedometer-out" : std::filesystem::path(q.scene).stem().string();
           q.threads = threads;
-          q.overrides = overridesOf(seed, grains);
+          q.overrides = overridesOf(seed, grains, noVibration);
           q.checkpoint = pathOr(checkpoint);
           q.checkpointEvery = every;
           q.checkpointMinutes = minutes;
@@ -85,7 +85,7 @@ void bindCommand(py::module_& m) {
         },
         py::arg("command"), py::arg("scene"), py::arg("preset"), py::arg("restart"), py::arg("out"), py::arg("threads"),
         py::arg("seed"), py::arg("grains"), py::arg("checkpoint"), py::arg("checkpoint_every"), py::arg("checkpoint_minutes"),
-        py::arg("progress"), "run::execute, as the commands call it; see ballast.run_scene and ballast.oedometer");
+        py::arg("progress"), py::arg("no_vibration") = false, "run::execute, as the commands call it; see ballast.run_scene and ballast.oedometer");
 }
 
 }  // namespace ballast::python

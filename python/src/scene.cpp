@@ -15,8 +15,9 @@
 
 namespace ballast::python {
 
-run::SceneOverrides overridesOf(const py::object& seed, const py::object& grains) {
+run::SceneOverrides overridesOf(const py::object& seed, const py::object& grains, bool noVibration) {
   run::SceneOverrides o;
+  o.noVibration = noVibration;
   if (!seed.is_none()) o.seed = seed.cast<std::uint64_t>();
   if (!grains.is_none()) {
     const int g = grains.cast<int>();
@@ -44,15 +45,16 @@ std::shared_ptr<const run::Scene> sceneOf(const py::object& o, const py::object&
 
 void bindScene(py::module_& m) {
   py::class_<SceneHandle>(m, "Scene", "A scene as the scene reader reads it (docs/scene-format.md)")
-      .def_static("load", [](const std::filesystem::path& path, const py::object& seed, const py::object& grains) {
-             return SceneHandle{std::make_shared<const run::Scene>(run::loadScene(path.string(), overridesOf(seed, grains)))};
-           }, py::arg("path"), py::arg("seed") = py::none(), py::arg("grains") = py::none(),
-           "A TOML scene file; seed and grains as the command line's --seed and --grains")
+      .def_static("load", [](const std::filesystem::path& path, const py::object& seed, const py::object& grains, bool noVibration) {
+             return SceneHandle{std::make_shared<const run::Scene>(run::loadScene(path.string(), overridesOf(seed, grains, noVibration)))};
+           }, py::arg("path"), py::arg("seed") = py::none(), py::arg("grains") = py::none(), py::arg("no_vibration") = false,
+           "A TOML scene file; seed, grains and no_vibration as the command line's --seed, --grains and --no-vibration")
       .def_static("parse", [](const std::string& text, const std::string& name, const std::string& baseDir,
-                              const py::object& seed, const py::object& grains) {
-             return SceneHandle{std::make_shared<const run::Scene>(run::parseScene(text, name, baseDir, overridesOf(seed, grains)))};
+                              const py::object& seed, const py::object& grains, bool noVibration) {
+             return SceneHandle{std::make_shared<const run::Scene>(
+                 run::parseScene(text, name, baseDir, overridesOf(seed, grains, noVibration)))};
            }, py::arg("text"), py::arg("name") = "scene.toml", py::arg("base_dir") = ".", py::arg("seed") = py::none(),
-           py::arg("grains") = py::none(), "Scene text as if read from a file `name` in `base_dir`")
+           py::arg("grains") = py::none(), py::arg("no_vibration") = false, "Scene text as if read from a file `name` in `base_dir`")
       .def_property_readonly("file", [](const SceneHandle& s) { return s.scene->file; })
       .def_property_readonly("text", [](const SceneHandle& s) { return s.scene->text; }, "The TOML text")
       .def_property_readonly("base_dir", [](const SceneHandle& s) { return s.scene->baseDir; })

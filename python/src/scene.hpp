@@ -16,6 +16,6 @@ struct SceneHandle {
 // A Scene, a dict (through ballast.scene.from_dict) or a path of a TOML file; seed and grains (None or
 // numbers) as the command line's --seed and --grains.
 std::shared_ptr<const run::Scene> sceneOf(const pybind11::object& o, const pybind11::object& seed, const pybind11::object& grains);
-run::SceneOverrides overridesOf(const pybind11::object& seed, const pybind11::object& grains);
+run::SceneOverrides overridesOf(const pybind11::object& seed, const pybind11::object& grains, bool noVibration = false);
 
 }  // namespace ballast::python

@@ -70,6 +70,20 @@ def test_oedometer_gives_the_commands_bytes_and_its_curves_as_arrays(work):
     assert ballast.read_run(work / "sim").summary["unloading_stiffness"] == s["unloading_stiffness"]
 
 
+def test_no_vibration_is_the_commands(work):
+    config = mini_oedometer(work / "mini.toml")
+    code, _, err = cli("oedometer", "--config", config, "--out", work / "cli", "--no-vibration")
+    assert code == 0, err
+    run = ballast.oedometer(config=config, out=work / "py", no_vibration=True)
+    for f in RUN_FILES:
+        assert read(work / "cli" / f) == read(work / "py" / f), f
+    assert [p["name"] for p in run.summary["phases"]] == ["deposition", "settling", "loading"]
+    assert run.summary["settlement_at_100kN"] is None  # the miniature's peak is 2 kN
+    assert ballast.Scene.load(config, no_vibration=True).stages == ["deposition", "settling", "loading"]
+    assert ballast.oedometer_scene("soft").stages == ["deposition", "settling", "vibration", "loading"]
+    assert ballast.oedometer_scene("soft", no_vibration=True).stages == ["deposition", "settling", "loading"]
+
+
 def test_refusals_are_the_commands(work):
     old = work / "old.toml"
     old.write_text("preset = \"soft\"\ngrains = 12\n")
