@@ -24,7 +24,10 @@ std::unique_ptr<Simulation> heap(int threads) {
   auto sim = std::make_unique<Simulation>(shapes, std::vector{material("ballast", 1.5e10, 1.5e5, 0.6, 2600),
                                                               material("steel", 1.5e11, 1.5e6, 0.4, 7800)},
                                           o);
-  sim->addWall(planeWall(Vec3::Zero(), Vec3::UnitZ(), 1));
+  // The floor vibrates from 0.0725 s for two periods at 100 Hz: the state is saved in the middle of it.
+  WallSpec floor = planeWall(Vec3::Zero(), Vec3::UnitZ(), 1);
+  floor.vibration = TimeFunction::vibration(0.0, 1e-4, 100.0, 0.0725, 0.02);
+  sim->addWall(floor);
   for (const Vec3& n : {Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(0, 1, 0), Vec3(0, -1, 0)}) sim->addWall(planeWall(-0.06 * n, n, 1));
   WallSpec plate = planeWall(Vec3(0, 0, 0.15), -Vec3::UnitZ(), 1);
   plate.motion = WallMotion::Force;
@@ -53,6 +56,8 @@ TEST(StateIo, ARestoredSimulationContinuesWithTheSameBits) {
   a->run({.steps = 4000});
   a->removeGrain(5);
   ASSERT_GT(a->contacts().size(), 10u);
+  ASSERT_GT(a->wall(0).u, 0.0) << "saved while the floor vibrates";
+  ASSERT_NE(a->wall(0).vibrationSpeed, 0.0);
   const std::vector<unsigned char> bytes = saved(*a);
   a->run({.steps = 300});
   for (int threads : {1, 2}) {
