@@ -12,7 +12,7 @@ void addRunOptions(CLI::App* cmd, RunArgs& a, const char* defaultCheckpoint) {
   cmd->add_flag("--crushing", a.crushing,
                 "Grains split under load: the scene's [crushing], or the default criterion when it has none (docs/crushing.md)");
   cmd->add_flag("--no-vibration", a.noVibration,
-                "Leave out the stages in which a wall vibrates, and every wall's vibration (docs/scene.md)");
+                "Leave out the stages in which a wall vibrates, and every wall's vibration (docs/scene-format.md)");
   cmd->add_option("--checkpoint", a.checkpoint, std::string("Checkpoint file (default: ") + defaultCheckpoint + ")");
   cmd->add_option("--checkpoint-every", a.every, "Also write the checkpoint every N steps (default: 0, off)")
       ->check(CLI::NonNegativeNumber);
