@@ -13,3 +13,7 @@ target_compile_definitions(bench_bed PRIVATE BALLAST_PACKING_FILE="${PROJECT_SOU
 add_executable(bench_bed_load bench_bed_load.cpp)
 target_link_libraries(bench_bed_load PRIVATE ballast::run ballast::solver ballast::io benchmark::benchmark ballast_warnings)
 target_compile_definitions(bench_bed_load PRIVATE BALLAST_PACKING_FILE="${PROJECT_SOURCE_DIR}/data/yade-packing-241.txt")
+
+# A measurement of the oedometer's floor-cylinder corner (docs/oedometer.md), not a timing.
+add_executable(measure_corner measure_corner.cpp)
+target_link_libraries(measure_corner PRIVATE ballast::run ballast::solver ballast::contact ballast::geom ballast_warnings)

@@ -39,9 +39,10 @@ def scene(seed=1, quick=False):
     walls = [
         {"name": "floor", "point": [0, 0, 0], "normal": [0, 0, 1], "material": "steel"},
         {"name": "cylinder", "type": "cylinder", "point": [0, 0, 0], "radius": R, "material": "steel"},
-        # The plate enters after the trim, put on the highest grain, pushed by the surcharge.
+        # The plate enters after the trim, put on the highest grain; its load is the surcharge, its weight included.
         {"name": "plate", "point": [0, 0, 0], "normal": [0, 0, -1], "on_grains": True, "enter": "settling",
-         "material": "steel", "motion": "force", "mass": plate_mass, "force": surcharge},
+         "material": "steel", "motion": "force", "mass": plate_mass, "force": surcharge,
+         "force_includes_weight": True},
     ]
     # O.engines and O.run(): the phases as stages, each with its stop.
     stages = [

@@ -25,7 +25,7 @@ def oedometer(preset=None, config=None, out=None, threads=0, seed=None, grains=N
               checkpoint_every=0, checkpoint_minutes=10.0, progress=False, no_vibration=False):
     """`ballast oedometer`: a preset ('soft', 'medium', 'stiff'; the default soft) or a config scene file,
     into `out` (default oedometer-out). Returns the RunFolder: .curves (t, F, u, plate_reaction, sigma,
-    V_over_V0 as numpy arrays), .summary (dict), .history. no_vibration: as --no-vibration (the paper's run,
+    V_over_V0, V_over_V0_paper as numpy arrays), .summary (dict), .history. no_vibration: as --no-vibration (the paper's run,
     without the vibration stage)."""
     if preset is not None and config is not None and restart is None:
         raise ValueError("preset and config: give one (a config is a whole scene)")

@@ -32,7 +32,7 @@ class RunFolder:
     history            {column: array} of the scene's history (history.csv, or [output] history)
     load_displacement  {t, F, u, plate_reaction} of an oedometer report
     stress_volume      {t, sigma, V_over_V0}
-    curves             both of those in one dict (t, F, u, plate_reaction, sigma, V_over_V0)
+    curves             both of those in one dict (t, F, u, plate_reaction, sigma, V_over_V0, V_over_V0_paper)
     summary            summary.json as a dict
     log                the log's text (run.log or oedometer.log)
     """
@@ -68,6 +68,8 @@ class RunFolder:
         c = dict(self.load_displacement)
         s = self.stress_volume
         c["sigma"], c["V_over_V0"] = s["sigma"], s["V_over_V0"]
+        if "V_over_V0_paper" in s:  # folders written before it was a column do not have it
+            c["V_over_V0_paper"] = s["V_over_V0_paper"]
         return c
 
     @property

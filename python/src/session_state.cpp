@@ -105,6 +105,7 @@ py::dict wallDict(const solver::WallBody& w) {
   d["contact_force"] = vector(w.contactForce);
   d["force"] = -w.contactForce.dot(w.spec.wall.normal);  // the history's wall.NAME.force: the grains' push
   d["applied"] = w.appliedForce;
+  d["force_includes_weight"] = w.spec.forceIncludesWeight;
   return d;
 }
 

@@ -70,6 +70,7 @@ class OedometerReport : public Report {
     if (v.stage != r_.stage) return;
     loadStart_ = v.sim.time();
     plateStart_ = plate(v).spec.wall.point.z();
+    h0_ = plateStart_ - v.sim.wall(r_.container).spec.wall.point.z();  // the specimen's height: plate over the floor
     kept_ = solver::aliveGrains(v.sim);
     const double duration = v.scene.stages[r_.stage].stop.time;
     every_ = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::llround(duration / v.sim.dt() / r_.points)));
@@ -104,15 +105,17 @@ class OedometerReport : public Report {
     const LoadCurveAnalysis a = analyseLoadCurve(curve_, r_.peakForce.value_or(largest));
     const std::string& out = v.outDir;
     const double area = std::numbers::pi * r_.specimenRadius * r_.specimenRadius;
-    const double h = r_.specimenHeight;
+    const double h = r_.specimenHeight, h0 = h0_;
     writeFileAtomically(out + "/load_displacement.csv", [&](std::ostream& o) {
       o << std::setprecision(10) << "t,F,u,plate_reaction\n";
       for (size_t i = 0; i < curve_.t.size(); ++i)
         o << curve_.t[i] << ',' << curve_.F[i] << ',' << curve_.u[i] << ',' << curve_.reaction[i] << '\n';
     });
     writeFileAtomically(out + "/stress_volume.csv", [&](std::ostream& o) {
-      o << std::setprecision(10) << "t,sigma,V_over_V0\n";
-      for (size_t i = 0; i < curve_.t.size(); ++i) o << curve_.t[i] << ',' << -curve_.F[i] / area << ',' << (h + curve_.u[i]) / h << '\n';
+      // The model's own V/V0 over its height at the start of loading, and the paper's over 150 mm.
+      o << std::setprecision(10) << "t,sigma,V_over_V0,V_over_V0_paper\n";
+      for (size_t i = 0; i < curve_.t.size(); ++i)
+        o << curve_.t[i] << ',' << -curve_.F[i] / area << ',' << (h0 + curve_.u[i]) / h0 << ',' << (h + curve_.u[i]) / h << '\n';
     });
     std::vector<double> passingAfter;
     if (crushing(v)) {
@@ -159,7 +162,7 @@ class OedometerReport : public Report {
   }
 
   void saveState(ByteWriter& w) const override {
-    w.put(loadStart_), w.put(plateStart_), w.put(every_);
+    w.put(loadStart_), w.put(plateStart_), w.put(h0_), w.put(every_);
     w.put<std::int32_t>(kept_);
     w.putVector(curve_.t), w.putVector(curve_.F), w.putVector(curve_.u), w.putVector(curve_.reaction);
     w.putVector(porosity_);
@@ -167,7 +170,7 @@ class OedometerReport : public Report {
   }
 
   void restoreState(ByteReader& r) override {
-    loadStart_ = r.get<double>("report"), plateStart_ = r.get<double>("report");
+    loadStart_ = r.get<double>("report"), plateStart_ = r.get<double>("report"), h0_ = r.get<double>("report");
     every_ = r.get<std::int64_t>("report sampling");
     if (every_ < 1) r.fail("report sampling", "out of range");
     kept_ = r.get<std::int32_t>("report");
@@ -220,6 +223,7 @@ class OedometerReport : public Report {
     j["grains_placed"] = placed;
     j["placement_trials"] = trials;
     j["grains_kept"] = kept_;
+    j["h0"] = h0_;
     j["peak_displacement"] = a.peakDisplacement;
     j["residual_displacement"] = a.residualDisplacement;
     j["unloading_stiffness"] = a.unloadingStiffness;
@@ -259,7 +263,7 @@ class OedometerReport : public Report {
   }
 
   SceneReport r_;
-  double loadStart_ = 0.0, plateStart_ = 0.0;
+  double loadStart_ = 0.0, plateStart_ = 0.0, h0_ = 0.0;
   std::int64_t every_ = 1;
   int kept_ = 0;
   LoadCurve curve_;

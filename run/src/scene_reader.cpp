@@ -228,6 +228,9 @@ void Parser::wallList(Table& root) {
       t.failHere("a wall with motion = \"force\" needs a mass");
     }
     s.gravity = t.boolean("gravity").value_or(true);
+    s.forceIncludesWeight = t.boolean("force_includes_weight").value_or(false);
+    if (s.forceIncludesWeight && !s.gravity)
+      t.fail(*w->get("force_includes_weight"), "force_includes_weight", "needs gravity = true: without it the wall has no weight");
     s.damping = t.number("damping", -1.0);
     entry.onGrains = t.boolean("on_grains").value_or(false);
     if (entry.onGrains && type != "plane") t.fail(*w->get("on_grains"), "on_grains", "only a plane can be put on the grains");

@@ -17,6 +17,7 @@ void saveWallBody(ByteWriter& w, const WallBody& b) {
   save(w, b.spec.force);
   save(w, b.spec.velocity);
   w.putBool(b.spec.gravity);
+  w.putBool(b.spec.forceIncludesWeight);
   w.put(b.spec.damping);
   geom::save(w, b.origin);
   w.put(b.s), w.put(b.v);
@@ -36,6 +37,7 @@ WallBody restoreWallBody(ByteReader& r) {
   b.spec.force = restoreTimeFunction(r);
   b.spec.velocity = restoreTimeFunction(r);
   b.spec.gravity = r.getBool("wall");
+  b.spec.forceIncludesWeight = r.getBool("wall");
   b.spec.damping = r.get<double>("wall");
   b.origin = geom::restoreVec3(r, "wall");
   b.s = r.get<double>("wall"), b.v = r.get<double>("wall");

@@ -22,7 +22,8 @@ void moveWalls(std::vector<WallBody>& walls, double time, double dt, const Vec3&
       const double m = w.spec.mass;
       w.appliedForce = w.spec.force(time);
       const double gravity = w.spec.gravity ? m * gravityField.dot(n) : 0.0;
-      const double a = (w.contactForce.dot(n) + w.appliedForce + gravity) / m;
+      const double push = w.spec.forceIncludesWeight ? w.appliedForce - gravity : w.appliedForce;
+      const double a = (w.contactForce.dot(n) + push + gravity) / m;
       const double d = w.spec.damping >= 0.0 ? w.spec.damping : damping;
       const double ad = d > 0.0 ? a * (1.0 - d * sign(a * (w.v + 0.5 * dt * a))) : a;
       const double vOld = w.v;
@@ -30,7 +31,7 @@ void moveWalls(std::vector<WallBody>& walls, double time, double dt, const Vec3&
       ds = w.v * dt;
       const double vMean = 0.5 * (vOld + w.v);
       e.damping -= m * (ad - a) * vMean * dt;
-      e.loadWork += w.appliedForce * vMean * dt;
+      e.loadWork += push * vMean * dt;
       e.gravityWork += gravity * vMean * dt;
       e.kinetic += 0.5 * m * w.v * w.v;
     }

@@ -93,9 +93,9 @@ TEST(OedometerCli, MiniatureRunWritesEveryOutput) {
   const auto rows = std::count(csv.begin(), csv.end(), '\n') - 1;
   EXPECT_GE(rows, 95);
   EXPECT_LE(rows, 105);
-  EXPECT_EQ(readFile(out + "/stress_volume.csv").rfind("t,sigma,V_over_V0\n", 0), 0u);
+  EXPECT_EQ(readFile(out + "/stress_volume.csv").rfind("t,sigma,V_over_V0,V_over_V0_paper\n", 0), 0u);
   const std::string summary = readFile(out + "/summary.json");
-  for (const char* key : {"\"grains_placed\": 12", "\"seed\": 3", "\"grains_kept\":", "\"peak_displacement\":", "\"residual_displacement\":",
+  for (const char* key : {"\"grains_placed\": 12", "\"seed\": 3", "\"grains_kept\":", "\"h0\":", "\"peak_displacement\":", "\"residual_displacement\":",
                           "\"unloading_stiffness\":", "\"name\": \"deposition\"", "\"name\": \"settling\"", "\"name\": \"loading\""})
     EXPECT_NE(summary.find(key), std::string::npos) << key;
   for (const char* f : {"oedometer_grains.pvd", "oedometer_grains_000000.vtu", "oedometer_grains_000002.vtu",

@@ -42,7 +42,7 @@ def test_oedometer_gives_the_commands_bytes_and_its_curves_as_arrays(work):
     for f in RUN_FILES:
         assert read(work / "cli" / f) == read(work / "py" / f), f
     c = run.curves
-    assert set(c) == {"t", "F", "u", "plate_reaction", "sigma", "V_over_V0"}
+    assert set(c) == {"t", "F", "u", "plate_reaction", "sigma", "V_over_V0", "V_over_V0_paper"}
     n = len(c["t"])
     assert n > 50 and all(v.shape == (n,) for v in c.values())
     assert c["t"][0] >= 0 and np.all(np.diff(c["t"]) > 0)
@@ -52,8 +52,12 @@ def test_oedometer_gives_the_commands_bytes_and_its_curves_as_arrays(work):
     expected = np.where(t <= 0.004, 250.0 + 1750.0 * np.sin(math.pi * t / 0.004), 250.0)
     assert -c["F"] == pytest.approx(expected, rel=1e-8)
     assert c["sigma"] == pytest.approx(-c["F"] / (math.pi * 0.15 ** 2), rel=1e-9)
-    assert c["V_over_V0"] == pytest.approx((0.15 + c["u"]) / 0.15, rel=1e-9)
+    # V/V0 over the plate's height at the start of loading; the paper's over the 150 mm specimen.
     s = run.summary
+    assert 0.05 < s["h0"] < 0.1  # the miniature is trimmed at 0.1 m
+    assert c["V_over_V0"] == pytest.approx((s["h0"] + c["u"]) / s["h0"], rel=1e-9)
+    assert c["V_over_V0"][0] == pytest.approx(1.0, abs=1e-4)
+    assert c["V_over_V0_paper"] == pytest.approx((0.15 + c["u"]) / 0.15, rel=1e-9)
     assert (s["preset"], s["seed"], s["grains_placed"]) == ("soft", 1, 12)
     assert s["peak_displacement"] == pytest.approx(c["u"].min(), rel=1e-9)
     assert s["residual_displacement"] == pytest.approx(c["u"][-1], rel=1e-9)

@@ -143,6 +143,13 @@ TEST(Scene, BadReferencesAndValuesAreErrors) {
   EXPECT_NE(errorOf(replaced("shape = 0", "shape = 4")).find("no shape 4"), std::string::npos);
   EXPECT_NE(errorOf(replaced("[grains]", "[grains]\nyade = \"/nonexistent/packing.txt\"")).find("/nonexistent/packing.txt"),
             std::string::npos);
+  // A wall's weight can be part of its force only when gravity acts on it.
+  EXPECT_TRUE(parseScene(replaced("mass = 1.0\n", "mass = 1.0\nforce_includes_weight = true\n"), "scene.toml", "")
+                  .walls[1]
+                  .spec.forceIncludesWeight);
+  EXPECT_NE(errorOf(replaced("mass = 1.0\n", "mass = 1.0\ngravity = false\nforce_includes_weight = true\n"))
+                .find("'walls[1].force_includes_weight': needs gravity = true"),
+            std::string::npos);
   // Vibrations: whole periods, positive numbers, known keys.
   const auto vib = [](const std::string& table) {
     return errorOf(replaced("[stages.walls.plate]", "[stages.walls.floor]\nvibration = " + table + "\n[stages.walls.plate]"));

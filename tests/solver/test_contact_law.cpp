@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
+#include <vector>
 #include <numbers>
 
 namespace ballast::solver {
@@ -139,31 +141,50 @@ TEST(ContactLaw, RaisingTheFrictionDuringARunStopsTheSlide) {
   EXPECT_LT(std::abs(in.sim->bodies().velocity[0].x()), 1e-4);
 }
 
-TEST(ContactLaw, ForceDrivenPlateCompressesAGrainUntilTheForcesBalance) {
+// A cube between the floor and a 2 kg plate pushed by 1000 N, after 60 000 steps (at rest).
+std::unique_ptr<Simulation> plateOnACube(bool forceIncludesWeight) {
   const double s = 0.04, kn = 1.5e11;
   SimulationOptions o;
   o.damping = 0.3;
-  Simulation sim({box(Vec3(s, s, s))}, {material("ballast", kn, kn / 1e5, 0.6, 2600), material("steel", 10 * kn, kn / 1e4, 0.4, 7800)},
-                 o);
-  sim.addWall(planeWall(Vec3::Zero(), Vec3::UnitZ(), 1, "floor"));
+  auto sim = std::make_unique<Simulation>(
+      std::vector{box(Vec3(s, s, s))}, std::vector{material("ballast", kn, kn / 1e5, 0.6, 2600), material("steel", 10 * kn, kn / 1e4, 0.4, 7800)},
+      o);
+  sim->addWall(planeWall(Vec3::Zero(), Vec3::UnitZ(), 1, "floor"));
   WallSpec plate = planeWall(Vec3(0, 0, s + 1e-4), -Vec3::UnitZ(), 1, "plate");
   plate.motion = WallMotion::Force;
   plate.mass = 2.0;
   plate.force = TimeFunction::constant(1000.0);
-  const int p = sim.addWall(plate);
+  plate.forceIncludesWeight = forceIncludesWeight;
+  const int p = sim->addWall(plate);
   GrainSpec g;
   g.pose.t = Vec3(0, 0, 0.5 * s);
-  sim.addGrain(g);
-  EXPECT_EQ(sim.wallIndex("plate"), p);
-  for (int i = 0; i < 60000; ++i) sim.step();
+  sim->addGrain(g);
+  EXPECT_EQ(sim->wallIndex("plate"), p);
+  for (int i = 0; i < 60000; ++i) sim->step();
+  return sim;
+}
+
+TEST(ContactLaw, ForceDrivenPlateCompressesAGrainUntilTheForcesBalance) {
+  const double s = 0.04, kn = 1.5e11;
+  auto sim = plateOnACube(false);
+  const int p = 1;
   // The grain carries plate load + plate weight; the floor carries that plus the grain's weight.
   const double load = 1000.0 + 2.0 * 9.81;
-  EXPECT_NEAR(sim.wall(p).contactForce.z(), load, 1e-3 * load);
-  EXPECT_NEAR(-sim.wall(0).contactForce.z(), load + sim.bodies().mass[0] * 9.81, 1e-3 * load);
+  EXPECT_NEAR(sim->wall(p).contactForce.z(), load, 1e-3 * load);
+  EXPECT_NEAR(-sim->wall(0).contactForce.z(), load + sim->bodies().mass[0] * 9.81, 1e-3 * load);
   // Two contacts in series, each of stiffness (10/11 kn) s^2, share the compression.
   const double k = 10.0 / 11.0 * kn * s * s;
-  EXPECT_NEAR(sim.wall(p).s, 1e-4 + 2 * load / k + sim.bodies().mass[0] * 9.81 / k, 0.02 * load / k);
-  EXPECT_LT(sim.measures().unbalanced, 1e-3);
+  EXPECT_NEAR(sim->wall(p).s, 1e-4 + 2 * load / k + sim->bodies().mass[0] * 9.81 / k, 0.02 * load / k);
+  EXPECT_LT(sim->measures().unbalanced, 1e-3);
+}
+
+TEST(ContactLaw, APlateForceThatIncludesItsWeightIsTheWholeLoadOnTheGrain) {
+  // The oedometer's surcharge: the 1000 N are the plate's whole load, its 19.6 N weight included.
+  auto sim = plateOnACube(true);
+  EXPECT_EQ(sim->wall(1).appliedForce, 1000.0);
+  EXPECT_NEAR(sim->wall(1).contactForce.z(), 1000.0, 1e-3 * 1000.0);
+  EXPECT_NEAR(-sim->wall(0).contactForce.z(), 1000.0 + sim->bodies().mass[0] * 9.81, 1e-3 * 1000.0);
+  EXPECT_LT(std::abs(sim->energy().balance()), 0.01 * sim->energy().scale());
 }
 
 TEST(ContactLaw, VelocityDrivenWallMovesAtItsSpeed) {

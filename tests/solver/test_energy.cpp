@@ -71,17 +71,22 @@ TEST(Energy, BalanceClosesWithCundallDamping) {
 }
 
 TEST(Energy, ForceDrivenPlateWorkIsCounted) {
-  auto sim = boxOfGrains(0.3, 12, 7);
-  WallSpec plate = planeWall(Vec3(0, 0, 0.2), -Vec3::UnitZ(), 1, "plate");
-  plate.motion = WallMotion::Force;
-  plate.mass = 1.0;
-  plate.force = TimeFunction::table({0.0, 0.2}, {0.0, 200.0});
-  sim->addWall(plate);
-  const int n = static_cast<int>(0.25 / sim->dt());
-  for (int i = 0; i < n; ++i) sim->step();
-  const Energies& e = sim->energy();
-  EXPECT_GT(e.loadWork, 0.0);
-  EXPECT_LT(std::abs(e.balance()), 0.01 * e.scale());
+  // With the weight inside the force, the load's work is that of the push beyond the weight, and the
+  // weight's is gravity's: the balance closes either way.
+  for (bool includesWeight : {false, true}) {
+    auto sim = boxOfGrains(0.3, 12, 7);
+    WallSpec plate = planeWall(Vec3(0, 0, 0.2), -Vec3::UnitZ(), 1, "plate");
+    plate.motion = WallMotion::Force;
+    plate.mass = 1.0;
+    plate.force = TimeFunction::table({0.0, 0.2}, {0.0, 200.0});
+    plate.forceIncludesWeight = includesWeight;
+    sim->addWall(plate);
+    const int n = static_cast<int>(0.25 / sim->dt());
+    for (int i = 0; i < n; ++i) sim->step();
+    const Energies& e = sim->energy();
+    EXPECT_GT(e.loadWork, 0.0) << includesWeight;
+    EXPECT_LT(std::abs(e.balance()), 0.01 * e.scale()) << includesWeight;
+  }
 }
 
 }  // namespace

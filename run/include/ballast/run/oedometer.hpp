@@ -45,8 +45,10 @@ double porosity(const solver::Simulation& sim, double radius, double bottom, dou
 double topOfGrains(const solver::Simulation& sim);
 
 // The oedometer's report over a run of `scene` ([report] kind = "oedometer"): writes
-// load_displacement.csv (t, F, u, plate_reaction), stress_volume.csv (t, sigma, V_over_V0), summary.json
-// and the figures into the run folder when the run finishes.
+// load_displacement.csv (t, F, u, plate_reaction), stress_volume.csv (t, sigma, V_over_V0 = (h0 + u) / h0
+// with h0 the plate's height over the container's bottom at the start of loading, V_over_V0_paper =
+// (h + u) / h with the report's specimen height), summary.json and the figures into the run folder when the
+// run finishes.
 std::unique_ptr<Report> makeOedometerReport(const Scene& scene);
 
 }  // namespace ballast::run

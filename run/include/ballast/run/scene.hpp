@@ -115,7 +115,7 @@ struct SceneReport {
   int stage = -1;                // the loading stage
   int points = 2500;             // samples over the loading stage's time limit
   double specimenRadius = 0.15;  // sigma = -F / (pi r^2)
-  double specimenHeight = 0.15;  // V/V0 = (h + u) / h
+  double specimenHeight = 0.15;  // the paper's V/V0 = (h + u) / h (the model's uses the plate's height)
   std::optional<double> peakForce;  // the unloading stiffness is fitted above half of it (default: the largest |F|)
   std::vector<std::string> figures{"png"};  // formats of Fig. 4 and 5; empty: none
 };

@@ -19,7 +19,8 @@ using geom::Vec3;
 enum class WallMotion : std::uint8_t {
   Fixed,
   Velocity,  // s'(t) = velocity(t) along the wall normal (planes only)
-  Force,     // m s'' = contact force . n + force(t) + m g . n, with Cundall damping (planes only)
+  Force,     // m s'' = contact force . n + force(t) + m g . n, with Cundall damping (planes only);
+             // with forceIncludesWeight: m s'' = contact force . n + force(t)
 };
 
 struct WallSpec {
@@ -30,6 +31,8 @@ struct WallSpec {
   TimeFunction force;            // Force motion: N along the wall's normal (positive pushes into the domain)
   TimeFunction velocity;         // Velocity motion: m/s along the normal
   bool gravity = true;           // Force motion: gravity acts on the wall's mass
+  bool forceIncludesWeight = false;  // Force motion: force(t) is the wall's whole load on the grains, its
+                                     // weight m g . n included (the push added to the weight is the rest)
   double damping = -1.0;         // Force motion: Cundall damping; < 0 uses the simulation's
   TimeFunction vibration;        // displacement u(t), m, along vibrationDirection (constant 0: none)
   Vec3 vibrationDirection = Vec3::UnitZ();  // unit
@@ -41,7 +44,7 @@ struct WallBody {
   double s = 0.0;               // displacement along the normal
   double v = 0.0;               // velocity along the normal at t - dt/2
   Vec3 contactForce = Vec3::Zero();  // total force of the grains on the wall this step
-  double appliedForce = 0.0;    // force(t) applied this step (Force motion)
+  double appliedForce = 0.0;    // force(t) applied this step (Force motion), weight included if so specified
   double u = 0.0;               // vibration displacement along spec.vibrationDirection at t
   double vibrationSpeed = 0.0;  // its rate over the last step (at t - dt/2)
 
