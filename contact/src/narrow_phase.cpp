@@ -57,6 +57,7 @@ NarrowOutcome collide(const geom::ConvexPolyhedron& a, const geom::Pose& pa, con
   out.point = x.centroid;
   out.normal = x.normal;
   out.normalSource = x.normalSource;
+  out.capDepth = x.capDepth;
   return NarrowOutcome::Touching;
 }
 

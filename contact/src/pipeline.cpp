@@ -229,6 +229,7 @@ void ContactPipeline::update(std::span<const geom::Pose> poses) {
       c.volume = ov.volume;
       c.point = ov.centroid;
       c.normal = ov.normal;
+      c.capDepth = ov.capDepth;
       s.touching = true;
       wallContacts_.push_back(c);
       wallContactState_.push_back(static_cast<int>(si));

@@ -133,8 +133,10 @@ WallOverlap planeOverlap(const geom::ConvexPolyhedron& shape, const geom::Pose& 
   if (!(vol6 > 0.0)) return {};
   WallOverlap o;
   o.volume = vol6 / 6.0;
-  o.centroid = pose.apply(r + mom / (4.0 * vol6));
+  const Vec3 centroid = r + mom / (4.0 * vol6);
+  o.centroid = pose.apply(centroid);
   o.normal = wall.normal;
+  o.capDepth = std::max(0.0, c - n.dot(centroid));
   return o;
 }
 

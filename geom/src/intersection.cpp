@@ -42,6 +42,7 @@ void finishIntersection(IntersectWorkspace& ws, int cur, const ConvexPolyhedron&
   out.volume = 0.0;
   out.normal = Vec3::Zero();
   out.normalSource = NormalSource::None;
+  out.capDepth = -1.0;
   out.vertices.clear();
   out.faceStart.clear();
   out.faceVertices.clear();
@@ -79,19 +80,28 @@ void finishIntersection(IntersectWorkspace& ws, int cur, const ConvexPolyhedron&
   const auto& nbr = ws.edgeNeighbour[cur];
   Vec3 areaA = Vec3::Zero();
   double areaAll = 0.0;
+  int facesA = 0, facesB = 0, lastA = -1, lastB = -1;
+  Vec3 areaLastA = Vec3::Zero(), areaLastB = Vec3::Zero();
   for (int f = 0; f < nf; ++f) {
     const int s = fs[f], e = fs[f + 1];
     Vec3 area = Vec3::Zero();
     const Vec3& p0 = ws.pos[fv[s]];
     for (int k = s + 1; k + 1 < e; ++k) area += (ws.pos[fv[k]] - p0).cross(ws.pos[fv[k + 1]] - p0);
     areaAll += area.norm();
+    if (ws.faceSource[cur][f] == FaceSource::B) ++facesB, lastB = f, areaLastB = area;
     if (ws.faceSource[cur][f] != FaceSource::A) continue;
+    ++facesA, lastA = f, areaLastA = area;
     areaA += area;
     for (int k = s; k < e; ++k)
       if (nbr[k] == FaceSource::B)
         out.boundary.push_back({pa.apply(ws.pos[fv[k]]), pa.apply(ws.pos[fv[k + 1 < e ? k + 1 : s]])});
   }
   chooseNormal(out, pa.rotate(areaA), areaAll, pa.apply(a.center), pb.apply(b.center));
+  // One capping face: the centroid's depth below its plane (the area vector is its outward normal).
+  const int cap = facesB == 1 ? lastB : (facesA == 1 ? lastA : -1);
+  const Vec3& capArea = facesB == 1 ? areaLastB : areaLastA;
+  if (cap >= 0 && capArea.norm() > 0.0)
+    out.capDepth = std::max(0.0, (ws.pos[fv[fs[cap]]] - centroid).dot(capArea) / capArea.norm());
 }
 
 void chooseNormal(Intersection& out, const Vec3& areaA, double areaScale, const Vec3& centerA,

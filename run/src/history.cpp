@@ -35,6 +35,9 @@ double columnValue(const SceneColumn& c, const solver::Simulation& sim, int stag
     case K::Crushing: return e.crushing;
     case K::Splits: return static_cast<double>(sim.state().splits);
     case K::FinesMass: return sim.state().finesMass;
+    case K::Separated: return e.separated;
+    case K::Winkler: return e.winkler;
+    case K::CappedNormal: return e.cappedNormal;
     default: break;
   }
   if (c.kind >= K::WallForce && c.kind <= K::WallZ) {

@@ -84,6 +84,13 @@ class OedometerReport : public Report {
     curve_.F.push_back(-p.appliedForce);  // the paper's sign: compression negative
     curve_.u.push_back(p.spec.wall.point.z() - plateStart_);
     curve_.reaction.push_back(p.contactForce.z());
+    // The share of contacts at the Coulomb cap, at the sample of the largest load so far.
+    const solver::Measures& m = v.sim.measures();
+    if (curve_.F.back() <= peakF_) {
+      peakF_ = curve_.F.back();
+      const int all = m.contacts + m.wallContacts;
+      slidingAtPeak_ = all > 0 ? static_cast<double>(m.slidingContacts) / all : 0.0;
+    }
     if (crushing(v)) {
       splits_.push_back(static_cast<double>(v.sim.state().splits));
       fines_.push_back(v.sim.state().finesMass);
@@ -162,7 +169,7 @@ class OedometerReport : public Report {
   }
 
   void saveState(ByteWriter& w) const override {
-    w.put(loadStart_), w.put(plateStart_), w.put(h0_), w.put(every_);
+    w.put(loadStart_), w.put(plateStart_), w.put(h0_), w.put(peakF_), w.put(slidingAtPeak_), w.put(every_);
     w.put<std::int32_t>(kept_);
     w.putVector(curve_.t), w.putVector(curve_.F), w.putVector(curve_.u), w.putVector(curve_.reaction);
     w.putVector(porosity_);
@@ -171,6 +178,7 @@ class OedometerReport : public Report {
 
   void restoreState(ByteReader& r) override {
     loadStart_ = r.get<double>("report"), plateStart_ = r.get<double>("report"), h0_ = r.get<double>("report");
+    peakF_ = r.get<double>("report"), slidingAtPeak_ = r.get<double>("report");
     every_ = r.get<std::int64_t>("report sampling");
     if (every_ < 1) r.fail("report sampling", "out of range");
     kept_ = r.get<std::int32_t>("report");
@@ -229,6 +237,7 @@ class OedometerReport : public Report {
     j["unloading_stiffness"] = a.unloadingStiffness;
     if (std::isfinite(a.settlementAt100kN)) j["settlement_at_100kN"] = a.settlementAt100kN;
     else j["settlement_at_100kN"] = nullptr;
+    j["sliding_fraction_at_peak"] = slidingAtPeak_;
     j["steps"] = v.sim.stepCount();
     j["wall_seconds"] = v.wallSeconds;
     j["restarted"] = v.restarted;
@@ -250,6 +259,12 @@ class OedometerReport : public Report {
       phases.push_back(p);
     }
     j["phases"] = phases;
+    const solver::Energies& e = st.energy;
+    j["energy"] = {{"kinetic", e.kinetic},         {"elastic_normal", e.elasticNormal}, {"elastic_shear", e.elasticShear},
+                   {"friction", e.friction},       {"damping", e.damping},              {"removed", e.removed},
+                   {"crushing", e.crushing},       {"separated", e.separated},          {"gravity_work", e.gravityWork},
+                   {"load_work", e.loadWork},      {"initial", e.initial},              {"balance", e.balance()},
+                   {"capped_normal", e.cappedNormal}, {"winkler", e.winkler}};
     if (crushed) {
       j["crushing"] = {{"criterion", st.crushing.criterion == solver::CrushingOptions::Criterion::MaxShear ? "max_shear" : "tensile"},
                        {"sigma0", st.crushing.sigma0},
@@ -264,6 +279,7 @@ class OedometerReport : public Report {
 
   SceneReport r_;
   double loadStart_ = 0.0, plateStart_ = 0.0, h0_ = 0.0;
+  double peakF_ = 0.0, slidingAtPeak_ = 0.0;  // the most negative F sampled, and the sliding share there
   std::int64_t every_ = 1;
   int kept_ = 0;
   LoadCurve curve_;

@@ -368,7 +368,8 @@ SceneColumn Parser::column(Table& t, const toml::node& n, const std::string& nam
       {"wall_contacts", K::WallContacts}, {"sliding", K::Sliding},
       {"coordination", K::Coordination}, {"grains", K::Grains},
       {"crushing", K::Crushing},  {"splits", K::Splits},
-      {"fines_mass", K::FinesMass}};
+      {"fines_mass", K::FinesMass}, {"separated", K::Separated},
+      {"winkler", K::Winkler},    {"capped_normal", K::CappedNormal}};
   static const std::map<std::string, K> wall = {
       {"force", K::WallForce},   {"fx", K::WallFx}, {"fy", K::WallFy}, {"fz", K::WallFz},
       {"displacement", K::WallDisplacement}, {"velocity", K::WallVelocity}, {"applied", K::WallApplied},

@@ -45,11 +45,21 @@ ContactForce contactForce(const contact::ContactGeometry& c, const ContactMotion
     fs *= trial > 0.0 ? cap / trial : 0.0;
     out.sliding = true;
   }
-  // Normal elastic energy: trapezoidal |Fn| times the approach over the last position update.
-  const double previous = c.isNew ? 0.0 : h.normalForce;
-  h.normalEnergy += -0.5 * (previous + fn) * n.dot(vrel) * dt;
+  // Normal elastic energy over the last position update: the trapezoid of the work of the last and this
+  // step's normal force, each at its own point, with the half-step velocities that moved the bodies
+  // between them (the bodies were then at x - v dt). Summed over the steps this is the work the
+  // integrator gives the bodies, to second order in dt also for spinning grains; with both forces at
+  // this step's point it was first order.
+  if (!c.isNew) {
+    const Vec3 vPrev = (m.vb + m.wb.cross(h.point - (m.xb - m.vb * dt))) -
+                       (m.wall ? m.va : Vec3(m.va + m.wa.cross(h.point - (m.xa - m.va * dt))));
+    h.normalEnergy += -0.5 * (h.normalForce * h.normal.dot(vPrev) + fn * n.dot(vrel)) * dt;
+  } else {
+    h.normalEnergy += -0.5 * fn * n.dot(vrel) * dt;
+  }
   h.normalForce = fn;
   h.normal = n;
+  h.point = c.point;
   h.shear = fs;
 
   const Vec3 f = fn * n + fs;

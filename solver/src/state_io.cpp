@@ -51,14 +51,14 @@ WallBody restoreWallBody(ByteReader& r) {
 
 void saveEnergies(ByteWriter& w, const Energies& e) {
   for (double v : {e.kinetic, e.elasticNormal, e.elasticShear, e.friction, e.damping, e.gravityWork, e.loadWork,
-                   e.removed, e.crushing, e.initial})
+                   e.removed, e.crushing, e.separated, e.initial, e.winkler, e.cappedNormal})
     w.put(v);
 }
 
 Energies restoreEnergies(ByteReader& r) {
   Energies e;
   for (double* v : {&e.kinetic, &e.elasticNormal, &e.elasticShear, &e.friction, &e.damping, &e.gravityWork,
-                    &e.loadWork, &e.removed, &e.crushing, &e.initial})
+                    &e.loadWork, &e.removed, &e.crushing, &e.separated, &e.initial, &e.winkler, &e.cappedNormal})
     *v = r.get<double>("energies");
   return e;
 }
@@ -126,7 +126,7 @@ void Simulation::saveState(ByteWriter& w) const {
   for (const WallBody& wb : s.walls) saveWallBody(w, wb);
   w.put<std::uint64_t>(s.histories.size());
   for (const ContactHistory& h : s.histories) {
-    geom::save(w, h.shear), geom::save(w, h.normal);
+    geom::save(w, h.shear), geom::save(w, h.normal), geom::save(w, h.point);
     w.put(h.normalForce), w.put(h.normalEnergy);
   }
   w.putVector(s.freeSlots);
@@ -201,9 +201,10 @@ std::unique_ptr<Simulation> Simulation::restoreState(ByteReader& r, int threads)
     w = restoreWallBody(r);
     if (w.spec.wall.material < 0 || w.spec.wall.material >= nmat) r.fail("walls", "wall '" + w.spec.name + "' has no valid material");
   }
-  s.histories.resize(r.getCount("contact histories", 64));
+  s.histories.resize(r.getCount("contact histories", 88));
   for (ContactHistory& h : s.histories) {
     h.shear = geom::restoreVec3(r, "contact history"), h.normal = geom::restoreVec3(r, "contact history");
+    h.point = geom::restoreVec3(r, "contact history");
     h.normalForce = r.get<double>("contact history"), h.normalEnergy = r.get<double>("contact history");
   }
   s.freeSlots = r.getVector<int>("free history slots");

@@ -66,13 +66,15 @@ void Simulation::assignHistories() {
     if (e.shearSlot < 0) continue;
     const ContactHistory& h = state_.histories[e.shearSlot];
     // A contact that ends because a grain was removed takes its stored energy out of the system; one
-    // that separates has (ideally) none left, and what is left stays visible in the balance.
+    // that separates has (ideally) none left, and what is left is booked as `separated`.
+    const int matA = e.isWall ? state_.walls[e.a].spec.wall.material : b.material[e.a];
+    const double ks = params(matA, b.material[e.b]).ks;
+    const double stored = h.normalEnergy + (ks > 0.0 ? h.shear.squaredNorm() / (2.0 * ks) : 0.0);
     if (!b.alive[e.b] || (!e.isWall && !b.alive[e.a])) {
-      const int matA = e.isWall ? state_.walls[e.a].spec.wall.material : b.material[e.a];
-      const double ks = params(matA, b.material[e.b]).ks;
-      const double stored = h.normalEnergy + (ks > 0.0 ? h.shear.squaredNorm() / (2.0 * ks) : 0.0);
       // A grain that split releases its contacts' energy (the crushing term); a removed one takes it away.
       (b.split[e.b] || (!e.isWall && b.split[e.a]) ? state_.energy.crushing : state_.energy.removed) += stored;
+    } else {
+      state_.energy.separated += stored;
     }
     state_.freeSlots.push_back(e.shearSlot);
   }
@@ -163,7 +165,7 @@ void Simulation::accumulate() {
   std::fill(bodyForce_.begin(), bodyForce_.end(), Vec3::Zero());
   std::fill(bodyTorque_.begin(), bodyTorque_.end(), Vec3::Zero());
   for (WallBody& w : state_.walls) w.contactForce.setZero();
-  double elasticN = 0.0, elasticS = 0.0, friction = 0.0, forceSum = 0.0;
+  double elasticN = 0.0, elasticS = 0.0, friction = 0.0, forceSum = 0.0, winkler = 0.0, capped = 0.0;
   int sliding = 0;
   for (int k = 0; k < nc; ++k) {
     const bool isWall = k >= static_cast<int>(gc.size());
@@ -181,8 +183,10 @@ void Simulation::accumulate() {
       matA = b.material[c.a];
     }
     const ContactHistory& h = state_.histories[c.shearSlot];
-    const double ks = params(matA, b.material[c.b]).ks;
+    const ContactParams& p = params(matA, b.material[c.b]);
+    const double ks = p.ks;
     elasticN += h.normalEnergy;
+    if (c.capDepth >= 0.0) winkler += p.kn * c.volume * c.capDepth, capped += h.normalEnergy;
     if (ks > 0.0) elasticS += f.shear * f.shear / (2.0 * ks);
     friction += f.frictionWork;
     forceSum += f.force.norm();
@@ -192,6 +196,8 @@ void Simulation::accumulate() {
   e.friction += friction;
   e.elasticNormal = elasticN;
   e.elasticShear = elasticS;
+  e.winkler = winkler;
+  e.cappedNormal = capped;
   forceSum_ = forceSum;
   sliding_ = sliding;
 }

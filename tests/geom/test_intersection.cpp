@@ -67,6 +67,33 @@ TEST(Intersection, SlabOnTopGivesVerticalNormal) {
   }
 }
 
+TEST(Intersection, ACapOfOneFaceGivesTheCentroidsDepthBelowIt) {
+  // Face-face: the slab's bottom face caps the box's top; vertex-face and edge-face: a unit cube's
+  // corner (body diagonal vertical) or edge (45 degrees about x) 0.1 deep into the top face z = 1 of a
+  // wide box. The pieces are a tetrahedron and a triangular prism with their bases on the face: the
+  // centroid lies 1/4 and 1/3 of the depth below it. Two boxes that overlap by a corner region have
+  // three faces from each: no cap.
+  const double d = 0.1;
+  const ConvexPolyhedron wide = test::box(Vec3(-2, -2, -1), Vec3(2, 2, 1));
+  const ConvexPolyhedron cube = test::unitCube();
+  const Quat corner = Quat::FromTwoVectors(-Vec3(1, 1, 1).normalized(), -Vec3::UnitZ());
+  const Quat edge(Eigen::AngleAxisd(M_PI / 4, Vec3::UnitX()));
+  for (const IntersectOptions& opt : {IntersectOptions{}, kDual}) {
+    const Intersection slab = intersect(test::box(Vec3(0, 0, 0), Vec3(1, 1, 1)), Pose{}, test::box(Vec3(-1, -1, 0.9), Vec3(2, 2, 2)), Pose{}, opt);
+    EXPECT_NEAR(slab.capDepth, 0.05, 1e-15);
+    const Intersection v = intersect(wide, Pose{}, cube, Pose{corner, Vec3(0, 0, 1 + std::sqrt(3.0) / 2 - d)}, opt);
+    EXPECT_NEAR(v.volume, std::pow(d * std::sqrt(3.0), 3) / 6, 1e-15);
+    EXPECT_NEAR(v.capDepth, d / 4, 1e-14);
+    const Intersection e = intersect(wide, Pose{}, cube, Pose{edge, Vec3(0, 0, 1 + std::sqrt(0.5) - d)}, opt);
+    EXPECT_NEAR(e.volume, d * d, 1e-14);  // a triangle of base 2d and height d, 1 long
+    EXPECT_NEAR(e.capDepth, d / 3, 1e-14);
+    // Swapped, the cap is the same face of the other grain.
+    EXPECT_NEAR(intersect(cube, Pose{corner, Vec3(0, 0, 1 + std::sqrt(3.0) / 2 - d)}, wide, Pose{}, opt).capDepth, d / 4, 1e-14);
+    const Intersection corners = intersect(test::box(Vec3(0, 0, 0), Vec3(1, 1, 1)), Pose{}, test::box(Vec3(0.25, -0.5, 0.6), Vec3(1.75, 0.7, 1.9)), Pose{}, opt);
+    EXPECT_EQ(corners.capDepth, -1.0);
+  }
+}
+
 TEST(Intersection, RotatedCubesGiveOctagonalPrism) {
   const ConvexPolyhedron c = test::unitCube();
   const Pose pb{Quat(Eigen::AngleAxisd(M_PI / 4, Vec3::UnitZ())), Vec3(0, 0, 0.8)};

@@ -294,7 +294,7 @@ TEST(Runner, ACrushedGrainsFragmentsAreCountedSavedAndRestartedToTheSameBytes) {
   EXPECT_EQ(rows.back()[2], std::to_string(r.sim->state().splits));
   // The log's energy account names the crushing term (the balance counts it).
   char term[64];
-  std::snprintf(term, sizeof term, ", crushing %.4g;", r.sim->energy().crushing);
+  std::snprintf(term, sizeof term, ", crushing %.4g,", r.sim->energy().crushing);
   EXPECT_GT(r.sim->energy().crushing, 0.0);
   EXPECT_NE(readFile(ref + "/run.log").find(term), std::string::npos) << term;
   // The fragments' library holds every grain at the end, each read back with its volume.

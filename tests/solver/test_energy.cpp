@@ -70,6 +70,51 @@ TEST(Energy, BalanceClosesWithCundallDamping) {
                                                     << " friction " << e.friction << " gravity " << e.gravityWork;
 }
 
+TEST(Energy, AGrainLoadedAndUnloadedOnAPlaneGetsBackTheWorkDone) {
+  // On a plane the volumetric law is a Winkler foundation, so it is conservative: a spinning grain that
+  // hits the floor and flies off leaves no energy in the contact, and while it touches, the integrated
+  // normal work is the potential kn V (centroid depth). No shear, no damping, no gravity.
+  std::mt19937_64 rng(11);
+  SimulationOptions o;
+  o.damping = 0.0;
+  o.gravity = Vec3::Zero();
+  Simulation sim({test::paperGrain(rng)}, {material("ballast", 1.5e11, 0.0, 0.0, 2600)}, o);
+  sim.addWall(planeWall(Vec3::Zero(), Vec3::UnitZ(), 0, "floor"));
+  GrainSpec g;
+  g.pose.q = test::randomRotation(rng);
+  double low = 1.0;
+  for (const Vec3& v : sim.shapes()[0].vertices) low = std::min(low, (g.pose.q * v).z());
+  g.pose.t = Vec3(0, 0, 1e-4 - low);
+  g.velocity = Vec3(0.05, 0, -0.5);
+  g.angularVelocity = Vec3(3, -2, 1);
+  sim.addGrain(g);
+  // A tenth of the stable step: the stored work lags the potential by O(dt^2) while they touch (4.6e-5
+  // of the peak at the stable step, 4.6e-7 here); after the cycle 5e-10 of it is left at the stable step,
+  // 1e-12 here (1.5e-4, first order in dt, when both forces of the trapezoid were taken at one point).
+  sim.setTimeStep(6.6e-7);
+  double peak = 0.0, worst = 0.0;
+  bool touched = false;
+  for (int i = 0; i < 2000000; ++i) {
+    sim.step();
+    const Energies& e = sim.energy();
+    if (sim.wallContacts().empty()) {
+      if (touched) break;
+      continue;
+    }
+    touched = true;
+    ASSERT_GE(sim.wallContacts()[0].capDepth, 0.0);
+    peak = std::max(peak, e.elasticNormal);
+    worst = std::max(worst, std::abs(e.cappedNormal - e.winkler));
+    EXPECT_EQ(e.cappedNormal, e.elasticNormal);
+  }
+  ASSERT_TRUE(touched);
+  ASSERT_TRUE(sim.wallContacts().empty()) << "still touching";
+  EXPECT_GT(peak, 1e-4);  // the kinetic energy is ~2e-3 J
+  EXPECT_LT(worst, 1e-6 * peak);
+  EXPECT_LT(std::abs(sim.energy().separated), 1e-6 * peak) << sim.energy().separated << " of " << peak;
+  EXPECT_LT(std::abs(sim.energy().balance()), 1e-6 * peak);
+}
+
 TEST(Energy, ForceDrivenPlateWorkIsCounted) {
   // With the weight inside the force, the load's work is that of the push beyond the weight, and the
   // weight's is gravity's: the balance closes either way.

@@ -31,6 +31,7 @@ struct ContactGeometry {
   Vec3 point = Vec3::Zero();   // centroid of the overlap, world
   Vec3 normal = Vec3::Zero();  // unit, from A towards B
   geom::NormalSource normalSource = geom::NormalSource::None;
+  double capDepth = -1.0;  // capped by one face (plane walls always): the centroid's depth below it; -1: not
 };
 
 // Persistent state of one candidate pair, kept while the broad phase reports the pair.

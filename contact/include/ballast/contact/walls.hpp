@@ -39,6 +39,7 @@ struct WallOverlap {
   double volume = 0.0;          // m^3; 0 when the grain is inside the domain
   Vec3 centroid = Vec3::Zero(); // world
   Vec3 normal = Vec3::Zero();   // unit, from the wall into the domain, at the centroid
+  double capDepth = -1.0;       // plane: the centroid's depth below the plane (a Winkler foundation); -1: cylinder
 };
 
 // Reused scratch space so that the overlap routines allocate nothing once warm.

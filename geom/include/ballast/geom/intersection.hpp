@@ -39,6 +39,11 @@ struct Intersection {
   Vec3 centroid = Vec3::Zero();
   Vec3 normal = Vec3::Zero();  // unit, from A towards B; zero when volume == 0
   NormalSource normalSource = NormalSource::None;
+  // When every face of the intersection from one grain is a single face of it (vertex-face, edge-face
+  // and face-face contacts), the intersection is the other grain's part beyond that face's plane, and
+  // this is the centroid's depth below that plane (>= 0): the volumetric law on such a contact is a
+  // Winkler foundation on the face, of potential kn V capDepth. -1 otherwise.
+  double capDepth = -1.0;
 
   // The intersection polyhedron (empty when IntersectOptions::polyhedron is false).
   std::vector<Vec3> vertices;

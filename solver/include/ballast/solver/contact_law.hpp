@@ -13,8 +13,9 @@ using geom::Vec3;
 struct ContactHistory {
   Vec3 shear = Vec3::Zero();   // shear force on B (or on the grain of a wall contact)
   Vec3 normal = Vec3::Zero();  // normal of the step that produced `shear`
+  Vec3 point = Vec3::Zero();   // contact point of that step
   double normalForce = 0.0;    // |Fn| of that step
-  double normalEnergy = 0.0;   // integral of |Fn| d(approach), trapezoidal in time
+  double normalEnergy = 0.0;   // integral of Fn . d(approach), trapezoidal in time
 };
 
 // Force of one contact of this step.

@@ -17,9 +17,19 @@ struct Energies {
   double loadWork = 0.0;           // cumulated: external forces on grains, force-driven and moving walls
   double removed = 0.0;            // kinetic and elastic energy taken out with removed grains (and fines)
   double crushing = 0.0;           // elastic energy of the contacts of grains that split, released by the split
+  double separated = 0.0;          // cumulated: energy left in contacts when they came apart (zero for an
+                                   // exactly conservative law and integration)
   double initial = 0.0;            // kinetic energy before the first step
+  // A state-function check of the normal law, not part of the balance. On contacts capped by one face
+  // (vertex-face, edge-face, face-face, every plane wall) the law is a Winkler foundation on that face,
+  // of potential U = 1/2 kn integral of t^2 dA = kn V (the centroid's depth): `winkler` is the sum of U
+  // over those contacts and `cappedNormal` the sum of their integrated normal work (part of
+  // elasticNormal). Their difference is work the law did not return, still stored in the contacts.
+  double winkler = 0.0;
+  double cappedNormal = 0.0;
   double balance() const {
-    return kinetic + elasticNormal + elasticShear + friction + damping + removed + crushing - gravityWork - loadWork - initial;
+    return kinetic + elasticNormal + elasticShear + friction + damping + removed + crushing + separated - gravityWork -
+           loadWork - initial;
   }
   // The error's natural scale: everything that went in.
   double scale() const { return initial + std::abs(gravityWork) + std::abs(loadWork); }
