@@ -31,6 +31,7 @@ using namespace ballast;
 
 struct Volumes {
   double floor = 0.0, cylinder = 0.0, both = 0.0;
+  double cornerFloor = 0.0, pieces = 0.0;  // the corner grains' V_floor, and their pieces' volume: equal
   int corner = 0;
 };
 
@@ -57,7 +58,10 @@ Volumes measure(const solver::Simulation& sim, int floorWall, int cylinderWall) 
     geom::PlaneCutOptions o;
     o.minVolumeFraction = 0.0;
     const geom::PlaneCut cut = geom::cutByPlane(shape, p, o);
-    if (cut.below) v.both += contact::cylinderOverlap(cut.below->shape, pose, cyl, ws).volume;
+    v.cornerFloor += vf;
+    if (!cut.below) continue;
+    v.pieces += geom::massProperties(cut.below->shape).volume;
+    v.both += contact::cylinderOverlap(cut.below->shape, pose, cyl, ws).volume;
   }
   return v;
 }
@@ -104,7 +108,7 @@ int main(int argc, char** argv) {
   const solver::Simulation& sim = session->simulation();
   const int floorWall = sim.wallIndex("floor"), cylinderWall = sim.wallIndex("cylinder");
   std::ofstream csv(out + "/corner.csv");
-  csv << std::setprecision(10) << "stage,t,V_floor,V_cyl,V_both,corner_grains\n";
+  csv << std::setprecision(10) << "stage,t,V_floor,V_cyl,V_both,corner_grains,corner_V_floor,corner_pieces\n";
   double worstFloor = 0.0, worstCylinder = 0.0, worstBoth = 0.0;
   std::string worstAt;
   while (!session->finished()) {
@@ -113,7 +117,8 @@ int main(int argc, char** argv) {
     const std::string stage = session->scene().stages[session->stage()].name;
     if (stage == "deposition") continue;  // no load on the walls worth the name, and 400 grains to test
     const Volumes v = measure(sim, floorWall, cylinderWall);
-    csv << stage << ',' << sim.time() << ',' << v.floor << ',' << v.cylinder << ',' << v.both << ',' << v.corner << '\n';
+    csv << stage << ',' << sim.time() << ',' << v.floor << ',' << v.cylinder << ',' << v.both << ',' << v.corner << ','
+        << v.cornerFloor << ',' << v.pieces << '\n';
     if (v.floor > 0.0 && v.both / v.floor > worstFloor) worstFloor = v.both / v.floor;
     if (v.cylinder > 0.0 && v.both / v.cylinder > worstCylinder) {
       worstCylinder = v.both / v.cylinder;

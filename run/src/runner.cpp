@@ -98,9 +98,7 @@ std::optional<solver::StopReason> stopMet(const solver::StopCondition& stop, con
   const std::int64_t done = sim.stepCount() - stop.originStep;
   if (stop.steps > 0 && done >= stop.steps) return solver::StopReason::Steps;
   if (stop.time > 0.0 && sim.time() - stop.originTime >= stop.time * (1.0 - 1e-12)) return solver::StopReason::Time;
-  if (stop.unbalanced > 0.0 && done > 0 && done >= stop.minSteps && sim.measures().unbalanced < stop.unbalanced)
-    return solver::StopReason::Unbalanced;
-  return std::nullopt;
+  return solver::restReached(stop, sim, done);
 }
 
 }  // namespace

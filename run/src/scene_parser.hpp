@@ -62,6 +62,14 @@ struct Parser {
 
   // [[walls]] tables whose `enter` names a stage, read after the stages.
   std::vector<std::pair<int, const toml::table*>> pendingEntries;
+  // Stages whose `rest` names a wall: (stage, its rest table, the table's path), checked once the walls'
+  // `enter` stages are known.
+  struct PendingRest {
+    int stage;
+    const toml::table* rest;
+    std::string path;
+  };
+  std::vector<PendingRest> pendingRests;
 };
 
 }  // namespace ballast::run

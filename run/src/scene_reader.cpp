@@ -247,6 +247,13 @@ void Parser::wallEntries(Table&) {
     Table t(*w, "walls[" + std::to_string(index) + "]", file);
     scene.walls[index].enter = stageNamed(t, "enter");
   }
+  for (const PendingRest& p : pendingRests) {
+    const SceneWall& w = scene.walls[scene.stages[p.stage].stop.restWall];
+    if (w.enter > p.stage) {
+      Table t(*p.rest, p.path, file);
+      t.fail(*p.rest->get("wall"), "wall", "wall '" + w.spec.name + "' enters after this stage");
+    }
+  }
   // A wall's index in the simulation is its place in [[walls]], so walls enter in that order.
   for (size_t i = 1; i < scene.walls.size(); ++i)
     if (scene.walls[i].enter < scene.walls[i - 1].enter) {
@@ -278,6 +285,34 @@ void Parser::stageList(Table& root) {
     if (auto v = t.number("unbalanced")) {
       if (!(*v > 0.0)) t.fail(*st->get("unbalanced"), "unbalanced", "must be positive");
       s.stop.unbalanced = *v;
+    }
+    const toml::table* rest = t.subtable("rest");
+    if (rest) {
+      // The combined rest criterion: every test given must hold at once.
+      if (t.has("unbalanced")) t.fail(*st->get("unbalanced"), "unbalanced", "give it inside rest = { ... }, not beside it");
+      Table rt(*rest, t.path("rest"), file);
+      auto positive = [&](const char* key) -> double {
+        const auto v = rt.number(key);
+        if (!v) return 0.0;
+        if (!(*v > 0.0)) rt.fail(*rest->get(key), key, "must be positive");
+        return *v;
+      };
+      s.stop.unbalanced = positive("unbalanced");
+      s.stop.kineticPerGrain = positive("kinetic_per_grain");
+      if (auto w = rt.string("wall")) {
+        if (!walls.count(*w)) rt.fail(*rest->get("wall"), "wall", "no wall named '" + *w + "'");
+        s.stop.restWall = walls[*w];
+        if (scene.walls[s.stop.restWall].spec.wall.kind != contact::WallKind::Plane)
+          rt.fail(*rest->get("wall"), "wall", "wall '" + *w + "' is a cylinder: only a plane wall moves");
+        s.stop.wallSpeed = positive("wall_speed");
+        s.stop.wallForce = positive("wall_force");
+        if (s.stop.wallSpeed == 0.0 && s.stop.wallForce == 0.0) rt.failHere("a wall at rest needs wall_speed or wall_force");
+      } else if (rt.has("wall_speed") || rt.has("wall_force")) {
+        rt.failHere("wall_speed and wall_force need wall = \"NAME\"");
+      }
+      if (s.stop.unbalanced == 0.0 && s.stop.kineticPerGrain == 0.0 && s.stop.restWall < 0)
+        rt.failHere("needs at least one of unbalanced, kinetic_per_grain, wall");
+      rt.finish();
     }
     if (auto n = t.integer("min_steps")) {
       if (*n < 0) t.fail(*st->get("min_steps"), "min_steps", "must be >= 0");
@@ -350,6 +385,7 @@ void Parser::stageList(Table& root) {
     const bool vibrates = std::any_of(s.walls.begin(), s.walls.end(), [](const SceneStage::WallChange& c) { return c.vibration.has_value(); });
     if (noVibration && vibrates) continue;
     stages[s.name] = static_cast<int>(scene.stages.size());
+    if (rest && s.stop.restWall >= 0) pendingRests.push_back({static_cast<int>(scene.stages.size()), rest, t.path("rest")});
     scene.stages.push_back(s);
   }
   if (scene.stages.empty()) root.failHere("at least one [[stages]] entry is needed (with steps or time)");

@@ -262,11 +262,33 @@ StopReason Simulation::run(const StopCondition& stop, const std::function<bool(c
     const std::int64_t done = state_.step - first;
     if (stop.steps > 0 && done >= stop.steps) return StopReason::Steps;
     if (stop.time > 0.0 && state_.time - t0 >= stop.time * (1.0 - 1e-12)) return StopReason::Time;
-    if (stop.unbalanced > 0.0 && done > 0 && done >= stop.minSteps && measures_.unbalanced < stop.unbalanced)
-      return StopReason::Unbalanced;
+    if (auto r = restReached(stop, *this, done)) return *r;
     step();
     if (afterStep && !afterStep(*this)) return StopReason::Observer;
   }
+}
+
+std::optional<StopReason> restReached(const StopCondition& stop, const Simulation& sim, std::int64_t done) {
+  const bool combined = stop.kineticPerGrain > 0.0 || stop.restWall >= 0;
+  if (!(stop.unbalanced > 0.0 || combined) || done <= 0 || done < stop.minSteps) return std::nullopt;
+  if (stop.unbalanced > 0.0 && !(sim.measures().unbalanced < stop.unbalanced)) return std::nullopt;
+  if (!combined) return StopReason::Unbalanced;
+  if (stop.kineticPerGrain > 0.0) {
+    const int grains = sim.measures().grains;
+    if (!(grains > 0 && sim.energy().kinetic / grains < stop.kineticPerGrain)) return std::nullopt;
+  }
+  if (stop.restWall >= 0 && stop.restWall < sim.wallCount()) {
+    const WallBody& w = sim.wall(stop.restWall);
+    if (stop.wallSpeed > 0.0 && !(std::abs(w.v) < stop.wallSpeed)) return std::nullopt;
+    if (stop.wallForce > 0.0) {
+      const Vec3& n = w.spec.wall.normal;
+      const double weight = w.spec.gravity ? w.spec.mass * sim.state().gravity.dot(n) : 0.0;
+      const double load = w.spec.forceIncludesWeight ? w.appliedForce : w.appliedForce + weight;
+      const double net = w.contactForce.dot(n) + load;
+      if (!(std::abs(net) < stop.wallForce * std::abs(load))) return std::nullopt;
+    }
+  }
+  return StopReason::Rest;
 }
 
 const char* stopReasonName(StopReason r) {
@@ -275,6 +297,7 @@ const char* stopReasonName(StopReason r) {
     case StopReason::Time: return "time";
     case StopReason::Unbalanced: return "unbalanced force";
     case StopReason::Observer: return "observer";
+    case StopReason::Rest: return "rest";
   }
   return "?";
 }

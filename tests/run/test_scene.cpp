@@ -143,6 +143,18 @@ TEST(Scene, BadReferencesAndValuesAreErrors) {
   EXPECT_NE(errorOf(replaced("shape = 0", "shape = 4")).find("no shape 4"), std::string::npos);
   EXPECT_NE(errorOf(replaced("[grains]", "[grains]\nyade = \"/nonexistent/packing.txt\"")).find("/nonexistent/packing.txt"),
             std::string::npos);
+  // The rest criterion: known keys, positive values, a plane wall that is there.
+  const auto rest = [](const std::string& table) { return errorOf(replaced("steps = 2000\n", "steps = 2000\nrest = " + table + "\n")); };
+  EXPECT_EQ(rest("{ unbalanced = 0.01, kinetic_per_grain = 1e-6, wall = \"plate\", wall_speed = 1e-3, wall_force = 0.01 }"), "");
+  EXPECT_NE(rest("{ kinetic_per_grain = -1 }").find("'stages[1].rest.kinetic_per_grain': must be positive"), std::string::npos);
+  EXPECT_NE(rest("{ wall = \"lid\", wall_speed = 1e-3 }").find("'stages[1].rest.wall': no wall named 'lid'"), std::string::npos);
+  EXPECT_NE(rest("{ wall = \"plate\" }").find("needs wall_speed or wall_force"), std::string::npos);
+  EXPECT_NE(rest("{ wall_speed = 1e-3 }").find("need wall = "), std::string::npos);
+  EXPECT_NE(rest("{}").find("needs at least one of"), std::string::npos);
+  EXPECT_NE(rest("{ unbalanced = 0.01, speed = 1 }").find("'stages[1].rest.speed': unknown key"), std::string::npos);
+  EXPECT_NE(errorOf(replaced("steps = 2000\n", "steps = 2000\nunbalanced = 0.01\nrest = { kinetic_per_grain = 1e-6 }\n"))
+                .find("'stages[1].unbalanced': give it inside rest"),
+            std::string::npos);
   // A wall's weight can be part of its force only when gravity acts on it.
   EXPECT_TRUE(parseScene(replaced("mass = 1.0\n", "mass = 1.0\nforce_includes_weight = true\n"), "scene.toml", "")
                   .walls[1]

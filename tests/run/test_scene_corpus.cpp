@@ -45,6 +45,7 @@ TEST(Corpus, Scene) {
       {"output-history-in-a-folder.toml", 34, "'output.history': must be a file name in the output folder"},
       {"report-container-not-a-cylinder.toml", 35, "'report.container': must be a cylinder wall (the porosity is taken inside it)"},
       {"report-plate-not-a-wall.toml", 34, "'report.plate': no wall named 'lid'"},
+      {"rest-wall-not-there-yet.toml", 33, "'stages[0].rest.wall': wall 'plate' enters after this stage"},
       {"report-unknown-kind.toml", 33, "'report.kind': expected \"oedometer\""},
       {"stage-min-time-and-min-steps.toml", 32, "'stages[0].min_time': give min_steps or min_time, not both"},
       {"stage-snapshot-times-decrease.toml", 31, "'stages[0].snapshots.times': times must be >= 0 and increase"},

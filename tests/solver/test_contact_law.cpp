@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <vector>
@@ -141,8 +142,8 @@ TEST(ContactLaw, RaisingTheFrictionDuringARunStopsTheSlide) {
   EXPECT_LT(std::abs(in.sim->bodies().velocity[0].x()), 1e-4);
 }
 
-// A cube between the floor and a 2 kg plate pushed by 1000 N, after 60 000 steps (at rest).
-std::unique_ptr<Simulation> plateOnACube(bool forceIncludesWeight) {
+// A cube between the floor and a 2 kg plate pushed by 1000 N, after `steps` steps (60 000: at rest).
+std::unique_ptr<Simulation> plateOnACube(bool forceIncludesWeight, int steps = 60000) {
   const double s = 0.04, kn = 1.5e11;
   SimulationOptions o;
   o.damping = 0.3;
@@ -160,7 +161,7 @@ std::unique_ptr<Simulation> plateOnACube(bool forceIncludesWeight) {
   g.pose.t = Vec3(0, 0, 0.5 * s);
   sim->addGrain(g);
   EXPECT_EQ(sim->wallIndex("plate"), p);
-  for (int i = 0; i < 60000; ++i) sim->step();
+  for (int i = 0; i < steps; ++i) sim->step();
   return sim;
 }
 
@@ -185,6 +186,35 @@ TEST(ContactLaw, APlateForceThatIncludesItsWeightIsTheWholeLoadOnTheGrain) {
   EXPECT_NEAR(sim->wall(1).contactForce.z(), 1000.0, 1e-3 * 1000.0);
   EXPECT_NEAR(-sim->wall(0).contactForce.z(), 1000.0 + sim->bodies().mass[0] * 9.81, 1e-3 * 1000.0);
   EXPECT_LT(std::abs(sim->energy().balance()), 0.01 * sim->energy().scale());
+}
+
+TEST(ContactLaw, TheRestCriterionWaitsForTheGrainsAndThePlate) {
+  // The plate-on-a-cube scene from its start: the rest stop needs the unbalanced ratio, the kinetic
+  // energy per grain, the plate's speed and its net force all low at once; each alone comes earlier.
+  auto stopAt = [](auto set) {
+    auto sim = plateOnACube(true, 0);
+    StopCondition stop;
+    stop.steps = 100000;
+    set(stop);
+    const StopReason r = sim->run(stop);
+    return std::pair{r, sim->stepCount()};
+  };
+  const auto [ru, nu] = stopAt([](StopCondition& s) { s.unbalanced = 0.01; });
+  const auto [rk, nk] = stopAt([](StopCondition& s) { s.kineticPerGrain = 1e-9; });
+  const auto [rv, nv] = stopAt([](StopCondition& s) { s.restWall = 1, s.wallSpeed = 1e-4; });
+  const auto [rf, nf] = stopAt([](StopCondition& s) { s.restWall = 1, s.wallForce = 0.01; });
+  const auto [rall, nall] = stopAt([](StopCondition& s) {
+    s.unbalanced = 0.01, s.kineticPerGrain = 1e-9, s.restWall = 1, s.wallSpeed = 1e-4, s.wallForce = 0.01;
+  });
+  EXPECT_EQ(ru, StopReason::Unbalanced);
+  for (StopReason r : {rk, rv, rf, rall}) EXPECT_EQ(r, StopReason::Rest);
+  EXPECT_EQ(nall, std::max({nu, nk, nv, nf}));  // nothing here rests and moves again
+  EXPECT_LT(std::min({nu, nk, nv, nf}), nall);
+  EXPECT_LT(nall, 100000);
+  // The ratio ignores the plate: it is low at step 62 while the plate still falls onto the cube (the
+  // kinetic energy settles at 1772 steps, the plate's speed at 842 and its force at 640).
+  EXPECT_LT(nu, nf);
+  EXPECT_STREQ(stopReasonName(StopReason::Rest), "rest");
 }
 
 TEST(ContactLaw, VelocityDrivenWallMovesAtItsSpeed) {

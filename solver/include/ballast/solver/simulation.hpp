@@ -32,6 +32,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -75,21 +76,35 @@ struct SimulationState {
   std::vector<Inherited> inherited;
 };
 
-enum class StopReason : std::uint8_t { Steps, Time, Unbalanced, Observer };
-inline constexpr int kLastStopReason = static_cast<int>(StopReason::Observer);
-// "steps", "time", "unbalanced force", "observer" (the afterStep callback asked to stop).
+enum class StopReason : std::uint8_t { Steps, Time, Unbalanced, Observer, Rest };
+inline constexpr int kLastStopReason = static_cast<int>(StopReason::Rest);
+// "steps", "time", "unbalanced force", "observer" (the afterStep callback asked to stop), "rest" (the
+// combined rest criterion).
 const char* stopReasonName(StopReason r);
 
 struct StopCondition {
   std::int64_t steps = 0;   // > 0: at most this many steps
   double time = 0.0;        // > 0: at most this much simulated time
   double unbalanced = 0.0;  // > 0: stop when the unbalanced-force ratio falls below
-  std::int64_t minSteps = 0;  // the unbalanced test starts after this many steps
+  // The rest criterion: with any of these set, the stop needs every test that is set (the unbalanced
+  // ratio's included) to hold at once.
+  double kineticPerGrain = 0.0;  // > 0: the kinetic energy per alive grain (walls' included) below this, J
+  int restWall = -1;             // >= 0: this force-driven wall at rest too:
+  double wallSpeed = 0.0;        //   > 0: its speed below this, m/s
+  double wallForce = 0.0;        //   > 0: its net force (grains, load, weight) below this fraction of its load
+  std::int64_t minSteps = 0;  // the rest tests start after this many steps
   // Where the counts start: < 0, at the run() call; otherwise this step and `originTime` (a stage that
   // began before a restart continues to the same stop).
   std::int64_t originStep = -1;
   double originTime = 0.0;
 };
+
+class Simulation;
+
+// Whether the rest tests of `stop` (unbalanced ratio, kinetic energy, a wall at rest) hold now, `done`
+// steps into the stop's count; nullopt when the stop has none or they do not hold. The reason is
+// Unbalanced for the unbalanced ratio alone, Rest for the combined criterion.
+std::optional<StopReason> restReached(const StopCondition& stop, const Simulation& sim, std::int64_t done);
 
 class Simulation {
  public:
