@@ -10,8 +10,10 @@
 // excess force, V_both / V_cyl the cylinder's.
 //
 //   measure_corner [--preset soft] [--seed 1] [--threads 2] [--no-vibration] [--every 1000] --out DIR
+//   measure_corner --self-check     (a cube in the corner, whose volumes are known)
 //
-// Writes DIR/corner.csv (stage, t, V_floor, V_cyl, V_both, corner grains) and prints the largest ratios.
+// Writes DIR/corner.csv (stage, t, V_floor, V_cyl, V_both, corner grains, and the corner grains' V_floor
+// with the volume of their pieces below the floor, which must agree) and prints the largest ratios.
 #include "ballast/contact/walls.hpp"
 #include "ballast/geom/plane_cut.hpp"
 #include "ballast/run/oedometer.hpp"
@@ -35,6 +37,27 @@ struct Volumes {
   int corner = 0;
 };
 
+// Adds one grain's three volumes to `v`.
+void add(const geom::ConvexPolyhedron& shape, const geom::Pose& pose, const contact::Wall& floor, const contact::Wall& cyl,
+         contact::WallWorkspace& ws, Volumes& v) {
+    const double vf = contact::planeOverlap(shape, pose, floor, ws).volume;
+    const double vc = contact::cylinderOverlap(shape, pose, cyl, ws).volume;
+    v.floor += vf, v.cylinder += vc;
+    if (!(vf > 0.0 && vc > 0.0)) return;
+    ++v.corner;
+    // The floor's outside, n.x < c, in the grain's frame; its exact piece of the grain.
+    geom::Plane p;
+    p.n = pose.rotateInverse(floor.normal);
+    p.d = p.n.dot(pose.applyInverse(floor.point));
+    geom::PlaneCutOptions o;
+    o.minVolumeFraction = 0.0;
+    const geom::PlaneCut cut = geom::cutByPlane(shape, p, o);
+    v.cornerFloor += vf;
+    if (!cut.below) return;
+    v.pieces += geom::massProperties(cut.below->shape).volume;
+    v.both += contact::cylinderOverlap(cut.below->shape, pose, cyl, ws).volume;
+}
+
 Volumes measure(const solver::Simulation& sim, int floorWall, int cylinderWall) {
   Volumes v;
   const contact::Wall& floor = sim.wall(floorWall).spec.wall;
@@ -45,25 +68,26 @@ Volumes measure(const solver::Simulation& sim, int floorWall, int cylinderWall) 
     if (!b.alive[id]) continue;
     const geom::ConvexPolyhedron& shape = sim.shapes()[b.shape[id]];
     const geom::Pose& pose = b.pose[id];
-    if (!contact::mayTouch(floor, pose, shape.radius) && !contact::mayTouch(cyl, pose, shape.radius)) continue;
-    const double vf = contact::planeOverlap(shape, pose, floor, ws).volume;
-    const double vc = contact::cylinderOverlap(shape, pose, cyl, ws).volume;
-    v.floor += vf, v.cylinder += vc;
-    if (!(vf > 0.0 && vc > 0.0)) continue;
-    ++v.corner;
-    // The floor's outside, n.x < c, in the grain's frame; its exact piece of the grain.
-    geom::Plane p;
-    p.n = pose.rotateInverse(floor.normal);
-    p.d = p.n.dot(pose.applyInverse(floor.point));
-    geom::PlaneCutOptions o;
-    o.minVolumeFraction = 0.0;
-    const geom::PlaneCut cut = geom::cutByPlane(shape, p, o);
-    v.cornerFloor += vf;
-    if (!cut.below) continue;
-    v.pieces += geom::massProperties(cut.below->shape).volume;
-    v.both += contact::cylinderOverlap(cut.below->shape, pose, cyl, ws).volume;
+    if (contact::mayTouch(floor, pose, shape.radius) || contact::mayTouch(cyl, pose, shape.radius)) add(shape, pose, floor, cyl, ws, v);
   }
   return v;
+}
+
+// The measurement on a case with a known answer: a 40 mm cube 1 mm into the floor and, at the middle of
+// its outer face, 1 mm out of a 0.15 m cylinder. V_floor = 40 x 40 x 1 mm^3; outside the circle lies
+// the strip between the face and the arc, 1 mm + y^2 / 2R deep: 40 x 1 + 2 x 20^3 / (3 x 300) =
+// 57.8 mm^2, so V_cyl = 57.8 x 40 = 2313 mm^3 and V_both = 57.8 x 1 = 57.8 mm^3.
+void selfCheck() {
+  const contact::Wall floor = contact::Wall::plane(geom::Vec3::Zero(), geom::Vec3::UnitZ(), 0);
+  const contact::Wall cyl = contact::Wall::cylinder(geom::Vec3::Zero(), 0.15, 0);
+  const geom::ConvexPolyhedron cube = geom::makeBox(geom::Vec3(0.04, 0.04, 0.04));
+  geom::Pose pose;
+  pose.t = geom::Vec3(0.15 + 0.001 - 0.02, 0, 0.02 - 0.001);
+  contact::WallWorkspace ws;
+  Volumes v;
+  add(cube, pose, floor, cyl, ws, v);
+  std::printf("self-check: V_floor %.6g mm^3 (1600), V_cyl %.6g mm^3 (2313), V_both %.6g mm^3 (57.8), pieces %.6g mm^3 (1600)\n",
+              1e9 * v.floor, 1e9 * v.cylinder, 1e9 * v.both, 1e9 * v.pieces);
 }
 
 }  // namespace
@@ -89,6 +113,10 @@ int main(int argc, char** argv) {
     else if (a == "--every") every = std::stoll(next());
     else if (a == "--no-vibration") noVibration = true;
     else if (a == "--out") out = next();
+    else if (a == "--self-check") {
+      selfCheck();
+      return 0;
+    }
     else {
       std::fprintf(stderr, "measure_corner: unknown argument %s\n", a.c_str());
       return 2;
