@@ -63,6 +63,14 @@ int Parser::stageNamed(Table& t, const std::string& key) {
   return it->second;
 }
 
+// `origin = "run" | "stage"` of a function's table: whether its times count from the stage's start.
+static bool countsFromStage(Table& f, const toml::table& t) {
+  const auto origin = f.string("origin");
+  if (!origin) return false;
+  if (*origin != "run" && *origin != "stage") f.fail(*t.get("origin"), "origin", "expected \"run\" or \"stage\"");
+  return *origin == "stage";
+}
+
 std::optional<SceneFunction> Parser::timeFunction(Table& parent, const std::string& key) {
   const toml::node* n = parent.raw().get(key);
   if (!n) {
@@ -99,10 +107,7 @@ std::optional<SceneFunction> Parser::timeFunction(Table& parent, const std::stri
     if (k) f.fail(*k, "kind", "expected \"constant\", \"table\", \"half_sine\" or \"haversine\"");
     f.failHere("missing kind (\"constant\", \"table\", \"half_sine\" or \"haversine\")");
   }
-  if (const auto origin = f.string("origin")) {
-    if (*origin != "run" && *origin != "stage") f.fail(*t->get("origin"), "origin", "expected \"run\" or \"stage\"");
-    out.fromStage = *origin == "stage";
-  }
+  out.fromStage = countsFromStage(f, *t);
   f.finish();
   return out;
 }
@@ -128,10 +133,7 @@ std::optional<SceneVibration> Parser::vibration(Table& parent) {
     if (!(d->norm() > 0.0)) v.fail(*t->get("direction"), "direction", "must not be zero");
     out.direction = d->normalized();
   }
-  if (const auto origin = v.string("origin")) {
-    if (*origin != "run" && *origin != "stage") v.fail(*t->get("origin"), "origin", "expected \"run\" or \"stage\"");
-    out.u.fromStage = *origin == "stage";
-  }
+  out.u.fromStage = countsFromStage(v, *t);
   v.finish();
   return out;
 }

@@ -20,16 +20,16 @@ double TimeFunction::operator()(double t) const {
       return values[i - 1] + w * (values[i] - values[i - 1]);
     }
     case Kind::HalfSine:
-    case Kind::Haversine: {
+    case Kind::Haversine:
+    case Kind::Vibration: {
+      // Pulses and vibrations act on [start, start + duration] and are `base` outside it.
       if (!(duration > 0.0) || t < start || t > start + duration) return base;
       const double x = (t - start) / duration;
-      const double shape = kind == Kind::HalfSine ? std::sin(std::numbers::pi * x)
-                                                  : 0.5 * (1.0 - std::cos(2.0 * std::numbers::pi * x));
+      const double shape = kind == Kind::HalfSine    ? std::sin(std::numbers::pi * x)
+                           : kind == Kind::Haversine ? 0.5 * (1.0 - std::cos(2.0 * std::numbers::pi * x))
+                                                     : 1.0 - std::cos(2.0 * std::numbers::pi * frequency * (t - start));
       return base + amplitude * shape;
     }
-    case Kind::Vibration:
-      if (!(duration > 0.0) || t < start || t > start + duration) return base;
-      return base + amplitude * (1.0 - std::cos(2.0 * std::numbers::pi * frequency * (t - start)));
   }
   return 0.0;
 }

@@ -1,6 +1,6 @@
 // A scalar function of simulation time as plain data (so that it can be stored in a checkpoint and
-// read from a scene file): a constant, a piecewise-linear table, a single pulse, or a sine wave over an
-// interval (a vibration).
+// read from a scene file): a constant, a piecewise-linear table, a single pulse, or a vibration
+// A (1 - cos 2 pi f (t - start)) over an interval.
 #pragma once
 
 #include "ballast/base/byte_stream.hpp"
