@@ -210,7 +210,8 @@ void bindSessionState(py::module_& m, py::class_<PySession>& c) {
     py::dict d;
     d["kinetic"] = e.kinetic, d["elastic_normal"] = e.elasticNormal, d["elastic_shear"] = e.elasticShear;
     d["friction"] = e.friction, d["damping"] = e.damping, d["gravity_work"] = e.gravityWork, d["load_work"] = e.loadWork;
-    d["removed"] = e.removed, d["initial"] = e.initial, d["balance"] = e.balance();
+    d["removed"] = e.removed, d["crushing"] = e.crushing, d["separated"] = e.separated, d["initial"] = e.initial;
+    d["balance"] = e.balance(), d["winkler"] = e.winkler, d["capped_normal"] = e.cappedNormal;
     return d;
   }, "The energy account, J (docs/solver.md)");
   c.def_property_readonly("measures", [](PySession& p) {
