@@ -44,14 +44,17 @@ def scene(seed=1, quick=False):
          "material": "steel", "motion": "force", "mass": plate_mass, "force": surcharge,
          "force_includes_weight": True},
     ]
-    # O.engines and O.run(): the phases as stages, each with its stop.
+    # O.engines and O.run(): the phases as stages, each with its stop. At rest: the unbalanced force
+    # ratio and the kinetic energy per grain low, and once it is on, the plate still.
+    rest = {"unbalanced": 0.02, "kinetic_per_grain": 1e-4}
+    plate_rest = dict(rest, wall="plate", wall_speed=1e-3, wall_force=0.05)
     stages = [
-        {"name": "deposition", "time": 0.01 if quick else 3.0, "unbalanced": 0.01, "min_time": 0.005 if quick else 0.25},
+        {"name": "deposition", "time": 0.01 if quick else 3.0, "rest": rest, "min_time": 0.005 if quick else 0.25},
         {"name": "settling", "remove_above": 0.1 if quick else 0.18, "gravity": [0, 0, -g], "friction": {"ballast": 0.6},
-         "time": 0.002 if quick else 1.0, "unbalanced": 0.01, "min_time": 0.001 if quick else 0.02},
+         "time": 0.002 if quick else 1.0, "rest": plate_rest, "min_time": 0.001 if quick else 0.02},
         # The vibration table under the mould (floor and cylinder): 0.24 mm at 50 Hz for 20 periods,
         # then rest; quick: 2 periods at 1 kHz.
-        {"name": "vibration", "time": 0.004 if quick else 1.4, "unbalanced": 0.01, "min_time": 0.003 if quick else 0.42,
+        {"name": "vibration", "time": 0.004 if quick else 1.4, "rest": plate_rest, "min_time": 0.003 if quick else 0.42,
          "walls": {w: {"vibration": {"amplitude": 0.00024, "frequency": 1000 if quick else 50,
                                      "duration": 0.002 if quick else 0.4, "origin": "stage"}}
                    for w in ("floor", "cylinder")}},

@@ -20,7 +20,7 @@ struct MiniOedometer {
   double load = 0.004;  // duration of the loading stage and its half sine, s
   int points = 100;
   double peak = 2000.0;  // N
-  double unbalanced = 0.01;
+  double unbalanced = 0.02;  // the rest criterion's ratio (its other tests as in the preset)
 };
 
 inline std::string miniOedometerScene(const MiniOedometer& m) {
@@ -38,15 +38,15 @@ inline std::string miniOedometerScene(const MiniOedometer& m) {
   replace("count = 400", "count = " + std::to_string(m.grains));
   replace("height = 1.0 }", "height = " + num(m.height) + " }");
   replace("time = 3.0\n", "time = " + num(m.depositionMax) + "\n");
-  replace("unbalanced = 0.01", "unbalanced = " + num(m.unbalanced));
+  replace("unbalanced = 0.02", "unbalanced = " + num(m.unbalanced));
   replace("min_time = 0.25", "min_time = " + num(m.depositionMin));
   replace("remove_above = 0.18", "remove_above = " + num(m.trim));
   replace("time = 1.0\n", "time = " + num(m.settleMax) + "\n");
-  replace("unbalanced = 0.01", "unbalanced = " + num(m.unbalanced));
+  replace("unbalanced = 0.02", "unbalanced = " + num(m.unbalanced));
   replace("min_time = 0.02", "min_time = " + num(m.settleMin));
   // The vibration stage: 2 periods at 1 kHz, then a short rest.
   replace("time = 1.4\n", "time = " + num(m.settleMax + 0.002) + "\n");
-  replace("unbalanced = 0.01", "unbalanced = " + num(m.unbalanced));
+  replace("unbalanced = 0.02", "unbalanced = " + num(m.unbalanced));
   replace("min_time = 0.42", "min_time = " + num(m.settleMin + 0.002));
   for (int i = 0; i < 2; ++i) replace("frequency = 50, duration = 0.4,", "frequency = 1000, duration = 0.002,");
   replace("time = 0.5\n", "time = " + num(m.load) + "\n");

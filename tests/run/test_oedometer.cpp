@@ -13,7 +13,7 @@ namespace {
 
 TEST(OedometerPresets, AreTheExampleScenesAndHoldThePapersParameters) {
   ASSERT_EQ(oedometerPresets(), (std::vector<std::string>{"soft", "medium", "stiff"}));
-  const double kn[] = {1.5e11, 1.5e12, 1.5e13}, dt[] = {4.3e-6, 1.36e-6, 4.3e-7}, unbalanced[] = {0.01, 0.01, 0.02};
+  const double kn[] = {1.5e11, 1.5e12, 1.5e13}, dt[] = {4.3e-6, 1.36e-6, 4.3e-7};
   for (int i = 0; i < 3; ++i) {
     const std::string& name = oedometerPresets()[i];
     const std::string file = std::string(BALLAST_SOURCE_DIR "/examples/oedometer/") + name + ".toml";
@@ -34,14 +34,20 @@ TEST(OedometerPresets, AreTheExampleScenesAndHoldThePapersParameters) {
     EXPECT_EQ(s.walls[2].enter, 1);
     EXPECT_TRUE(s.walls[2].onGrains);
     ASSERT_EQ(s.stages.size(), 4u);
-    EXPECT_EQ(s.stages[0].stop.unbalanced, unbalanced[i]);
-    EXPECT_EQ(s.stages[1].stop.unbalanced, unbalanced[i]);
+    // One rest criterion for every preset: the grains (ratio, kinetic energy), and the plate once it is on.
+    for (int k : {0, 1, 2}) {
+      const solver::StopCondition& stop = s.stages[k].stop;
+      EXPECT_EQ(stop.unbalanced, 0.02) << name << k;
+      EXPECT_EQ(stop.kineticPerGrain, 1e-4) << name << k;
+      EXPECT_EQ(stop.restWall, k == 0 ? -1 : 2) << name << k;
+      EXPECT_EQ(stop.wallSpeed, k == 0 ? 0.0 : 1e-3) << name << k;
+      EXPECT_EQ(stop.wallForce, k == 0 ? 0.0 : 0.05) << name << k;
+    }
     EXPECT_EQ(*s.stages[1].removeAbove, 0.18);
     // The vibration table: floor and cylinder, 0.24 mm at 50 Hz for 20 periods from the stage's start,
     // then rest under the same criterion.
     const SceneStage& vib = s.stages[2];
     EXPECT_EQ(vib.name, "vibration");
-    EXPECT_EQ(vib.stop.unbalanced, unbalanced[i]);
     EXPECT_GT(*vib.minTime, 0.4);
     ASSERT_EQ(vib.walls.size(), 2u);
     for (const SceneStage::WallChange& c : vib.walls) {
