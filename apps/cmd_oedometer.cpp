@@ -14,11 +14,12 @@ void addOedometerCommand(CLI::App& app, int& exitCode) {
   auto* cmd = app.add_subcommand(
       "oedometer",
       "The paper's large oedometer test: ~400 Voronoi grains placed in a 300 mm steel cylinder, free fall under\n"
-      "5 g with friction 0.1 rad, trim at 0.18 m, steel plate with 250 N, settling, vibration of the floor and\n"
-      "cylinder (0.24 mm at 50 Hz for 20 periods, then rest; --no-vibration: the paper's run without it), then a\n"
-      "half-sine load up to 1.5 MN and back over 0.5 s. Runs the scene of a preset (examples/oedometer/PRESET.toml, built in) or of\n"
+      "5 g with friction 0.1 rad, trim at 0.18 m, steel plate loading the grains with 250 N (its weight included),\n"
+      "settling, vibration of the floor and cylinder (0.24 mm at 50 Hz for 20 periods; --no-vibration: without\n"
+      "it), each phase to rest, then a half-sine load up to 1.5 MN and back over 0.5 s. Runs the scene of a preset (examples/oedometer/PRESET.toml, built in) or of\n"
       "--config FILE (a copy of one, edited), exactly as `ballast run` runs it. Writes load_displacement.csv\n"
-      "(t, F, u, plate_reaction), stress_volume.csv (t, sigma, V/V0), summary.json, fig4_load_displacement.png\n"
+      "(t, F, u, plate_reaction), stress_volume.csv (t, sigma, V/V0 over the plate's height h0 and over the\n"
+      "paper's 150 mm), summary.json, fig4_load_displacement.png\n"
       "and fig5_stress_volume.png (the paper's Fig. 4 and 5), oedometer.log, history.csv, final.txt, a copy of\n"
       "the scene (scene.toml) and VTU/PVD snapshots (start of loading, maximum load, after unloading) into\n"
       "--out. The scene is checked before any work starts; bad values exit with code 2. SIGINT or SIGTERM\n"
