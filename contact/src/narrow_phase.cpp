@@ -58,6 +58,7 @@ NarrowOutcome collide(const geom::ConvexPolyhedron& a, const geom::Pose& pa, con
   out.normal = x.normal;
   out.normalSource = x.normalSource;
   out.capDepth = x.capDepth;
+  out.area = x.projectedArea;
   return NarrowOutcome::Touching;
 }
 

@@ -230,6 +230,7 @@ void ContactPipeline::update(std::span<const geom::Pose> poses) {
       c.point = ov.centroid;
       c.normal = ov.normal;
       c.capDepth = ov.capDepth;
+      c.area = ov.area;
       s.touching = true;
       wallContacts_.push_back(c);
       wallContactState_.push_back(static_cast<int>(si));

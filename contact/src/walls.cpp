@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
 
 namespace ballast::contact {
 namespace {
@@ -84,6 +85,43 @@ void addEdgeOutside(double px, double py, double qx, double qy, double R, Moment
 // their projection, a sliver, would amplify round-off by 1 / |n_z|: they are left out.
 constexpr double kSteepFace = 1e-7;
 
+// Area of the part of a (nearly) vertical face outside the cylinder of radius R about the z axis: the
+// face lies in a vertical plane, which cuts the disk in a chord; the part outside is the polygon beyond
+// the chord's ends, along the horizontal direction in the face. Each side is a half-plane clip, its
+// area summed by the shoelace formula as the clipped polygon is streamed.
+double steepFaceOutside(std::span<const int> face, const Vec3* w, const Vec3& n, double R) {
+  const double nh = std::hypot(n.x(), n.y());
+  const double ux = -n.y() / nh, uy = n.x() / nh;  // horizontal, in the face
+  const Vec3& p0 = w[face[0]];
+  const double d = (n.x() * p0.x() + n.y() * p0.y()) / nh;  // the plane's distance from the axis
+  const double half = std::abs(d) < R ? std::sqrt((R - d) * (R + d)) : 0.0;
+  const int m = static_cast<int>(face.size());
+  double total = 0.0;
+  for (double side : {1.0, -1.0}) {
+    // Keep side * s > half, with s the coordinate along u.
+    double twice = 0.0, fs = 0.0, fz = 0.0, ps = 0.0, pz = 0.0;
+    int count = 0;
+    auto emit = [&](double s, double z) {
+      if (count == 0) fs = s, fz = z;
+      else twice += ps * z - s * pz;
+      ps = s, pz = z, ++count;
+    };
+    for (int k = 0; k < m; ++k) {
+      const Vec3& a = w[face[k]];
+      const Vec3& b = w[face[(k + 1) % m]];
+      const double sa = ux * a.x() + uy * a.y(), sb = ux * b.x() + uy * b.y();
+      const double da = side * sa - half, db = side * sb - half;
+      if (da > 0.0) emit(sa, a.z());
+      if ((da > 0.0) != (db > 0.0)) {
+        const double t = da / (da - db);
+        emit(sa + t * (sb - sa), a.z() + t * (b.z() - a.z()));
+      }
+    }
+    if (count >= 3) total += std::abs(0.5 * (twice + ps * fz - fs * pz));
+  }
+  return total;
+}
+
 }  // namespace
 
 WallOverlap planeOverlap(const geom::ConvexPolyhedron& shape, const geom::Pose& pose, const Wall& wall,
@@ -102,7 +140,8 @@ WallOverlap planeOverlap(const geom::ConvexPolyhedron& shape, const geom::Pose& 
   const Vec3 r = c * n;  // apex of the tetrahedra, on the plane
   const double* h = ws.h.data();
   double vol6 = 0.0;
-  Vec3 mom = Vec3::Zero();  // sum of 6 V_tet * 4 (centroid - r)
+  Vec3 mom = Vec3::Zero();   // sum of 6 V_tet * 4 (centroid - r)
+  Vec3 area2 = Vec3::Zero(); // twice the summed area vectors of the clipped faces
   for (int f = 0; f < shape.faceCount(); ++f) {
     const auto face = shape.face(f);
     const int m = static_cast<int>(face.size());
@@ -116,6 +155,7 @@ WallOverlap planeOverlap(const geom::ConvexPolyhedron& shape, const geom::Pose& 
         const double v6 = first.dot(prev.cross(d));
         vol6 += v6;
         mom += v6 * (first + prev + d);
+        area2 += (prev - first).cross(d - first);
       }
       prev = d;
       ++count;
@@ -137,6 +177,7 @@ WallOverlap planeOverlap(const geom::ConvexPolyhedron& shape, const geom::Pose& 
   o.centroid = pose.apply(centroid);
   o.normal = wall.normal;
   o.capDepth = std::max(0.0, c - n.dot(centroid));
+  o.area = std::max(0.0, -0.5 * n.dot(area2));  // the cap closes the clipped faces
   return o;
 }
 
@@ -189,9 +230,14 @@ WallOverlap cylinderOverlap(const geom::ConvexPolyhedron& shape, const geom::Pos
     }
   }
   double vol = 0.0, mx = 0.0, my = 0.0, mz = 0.0, terms = 0.0;
+  Vec3 outsideArea = Vec3::Zero();  // sum of the area vectors of the faces' parts outside
   for (int f : ws.touched) {
     const Vec3 n = rot * shape.planes[f].n;
-    if (!(std::abs(n.z()) > kSteepFace)) continue;
+    if (!(std::abs(n.z()) > kSteepFace)) {
+      outsideArea += steepFaceOutside(shape.face(f), w, n, R) * n;
+      continue;
+    }
+    outsideArea += (ws.face[f].a / n.z()) * n;  // the projection shrinks the area by |n_z|, signed as n_z
     // The face's height over (x, y): z = c0 + gx x + gy y, through its first vertex.
     const Vec3& p = w[shape.face(f)[0]];
     const double gx = -n.x() / n.z(), gy = -n.y() / n.z();
@@ -229,6 +275,8 @@ WallOverlap cylinderOverlap(const geom::ConvexPolyhedron& shape, const geom::Pos
   o.centroid = cRel + origin;
   const double rh = std::hypot(cRel.x(), cRel.y());
   o.normal = rh > 0.0 ? Vec3(-cRel.x() / rh, -cRel.y() / rh, 0.0) : Vec3(-1.0, 0.0, 0.0);
+  // The patch of cylinder inside the grain closes the faces' outside parts; its area vector looks inwards.
+  o.area = std::max(0.0, -o.normal.dot(outsideArea));
   return o;
 }
 

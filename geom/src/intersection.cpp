@@ -43,6 +43,7 @@ void finishIntersection(IntersectWorkspace& ws, int cur, const ConvexPolyhedron&
   out.normal = Vec3::Zero();
   out.normalSource = NormalSource::None;
   out.capDepth = -1.0;
+  out.projectedArea = 0.0;
   out.vertices.clear();
   out.faceStart.clear();
   out.faceVertices.clear();
@@ -97,6 +98,9 @@ void finishIntersection(IntersectWorkspace& ws, int cur, const ConvexPolyhedron&
         out.boundary.push_back({pa.apply(ws.pos[fv[k]]), pa.apply(ws.pos[fv[k + 1 < e ? k + 1 : s]])});
   }
   chooseNormal(out, pa.rotate(areaA), areaAll, pa.apply(a.center), pb.apply(b.center));
+  // A's faces projected on the contact plane: the overlap's growth per unit approach (areaA is twice
+  // their area vector).
+  out.projectedArea = 0.5 * std::abs(areaA.dot(pa.rotateInverse(out.normal)));
   // One capping face: the centroid's depth below its plane (the area vector is its outward normal).
   const int cap = facesB == 1 ? lastB : (facesA == 1 ? lastA : -1);
   const Vec3& capArea = facesB == 1 ? areaLastB : areaLastA;

@@ -25,6 +25,7 @@ TEST(PlaneWall, CubeRestingOnTheFloorCutsASlab) {
   EXPECT_NEAR(o.volume, a * a * depth, 1e-12 * a * a * a);
   EXPECT_NEAR((o.centroid - Vec3(0.3, -0.2, -depth / 2)).norm(), 0.0, 1e-12);
   EXPECT_EQ(o.normal, Vec3::UnitZ());
+  EXPECT_NEAR(o.area, a * a, 1e-14 * a * a);  // the cap: the cube's cross-section
   // Lifted clear of the floor: nothing.
   const geom::Pose up{pose.q, Vec3(0.3, -0.2, a / 2 + 1e-9)};
   EXPECT_EQ(planeOverlap(cube, up, Wall::plane(Vec3::Zero(), Vec3::UnitZ()), ws).volume, 0.0);
@@ -43,6 +44,7 @@ TEST(PlaneWall, TetrahedronCornerCutIsASimilarTetrahedron) {
   EXPECT_NEAR(o.volume, s * s * s / 6, 1e-12 * L * L * L);
   EXPECT_NEAR((o.centroid - pose.apply(Vec3::Constant(s / 4))).norm(), 0.0, 1e-12);
   EXPECT_NEAR((o.normal - moved.normal).norm(), 0.0, 1e-15);
+  EXPECT_NEAR(o.area, std::sqrt(3.0) / 2 * s * s, 1e-14 * s * s);  // the cut: an equilateral triangle of side s sqrt(2)
 }
 
 TEST(PlaneWall, RandomGrainsAgreeWithTheIntersectionKernel) {
@@ -64,6 +66,8 @@ TEST(PlaneWall, RandomGrainsAgreeWithTheIntersectionKernel) {
     EXPECT_NEAR(o.volume, x.volume, 1e-10 * geom::massProperties(g).volume) << k;
     if (x.volume > 1e-12) {
       EXPECT_NEAR((o.centroid - x.centroid).norm(), 0.0, 1e-9) << k;
+      // The kernel's normal is the plane's (its boundary is the cut), so its projected area is the cap's.
+      EXPECT_NEAR(o.area, x.projectedArea, 1e-10 * x.projectedArea) << k;
     }
   }
 }
@@ -154,6 +158,48 @@ TEST(CylinderWall, BoxAgainstTheWallMatchesTheAnalyticArea) {
   EXPECT_NEAR(o.centroid.z(), h / 2, 1e-12);
   EXPECT_GT(o.centroid.x(), std::sqrt(R * R - y1 * y1));
   EXPECT_NEAR(o.normal.dot(-Vec3(o.centroid.x(), o.centroid.y(), 0).normalized()), 1.0, 1e-12);  // inward, radial
+}
+
+TEST(CylinderWall, TheProjectedAreaIsThePatchOfCylinderInsideTheGrain) {
+  // A radial box, 40 x 30 mm across, reaching through the wall all over its cross-section: the patch of
+  // cylinder inside it projects onto the cross-section, whatever the box's turn about the radius (the
+  // centroid stays on the x axis, so the normal is -x). Turn 0 has vertical faces (the steep path);
+  // any other turn has none.
+  const double R = 0.15;
+  const auto b = box(Vec3(0.12, -0.02, -0.015), Vec3(0.152, 0.02, 0.015));
+  WallWorkspace ws;
+  for (double turn : {0.0, 0.3, 1.0, -2.2}) {
+    const geom::Pose pose{geom::Quat(Eigen::AngleAxisd(turn, Vec3::UnitX())), Vec3::Zero()};
+    const WallOverlap o = cylinderOverlap(b, pose, Wall::cylinder(Vec3::Zero(), R), ws);
+    ASSERT_GT(o.volume, 0.0);
+    EXPECT_NEAR((o.normal + Vec3::UnitX()).norm(), 0.0, 1e-12) << turn;
+    EXPECT_NEAR(o.area, 0.04 * 0.03, 1e-12 * 0.04 * 0.03) << turn;
+  }
+  // Off the x axis the patch's projection is R h (sin(t1 - phi) - sin(t0 - phi)) for a patch between
+  // polar angles t0 and t1 and a normal at angle phi + pi.
+  const auto c = box(Vec3(0.12, -0.02, 0.0), Vec3(0.152, 0.015, 0.03));
+  const WallOverlap o = cylinderOverlap(c, {}, Wall::cylinder(Vec3::Zero(), R), ws);
+  const double phi = std::atan2(-o.normal.y(), -o.normal.x()), t0 = std::asin(-0.02 / R), t1 = std::asin(0.015 / R);
+  EXPECT_NEAR(o.area, R * 0.03 * (std::sin(t1 - phi) - std::sin(t0 - phi)), 1e-12 * 0.035 * 0.03);
+  // Paper grains pressed 0.1-3 mm into the wall: the area is the volume's growth as the grain moves
+  // along -normal, by central difference.
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const Wall wall = Wall::cylinder(Vec3::Zero(), R);
+  double worst = 0.0;
+  for (int k = 0; k < 60; ++k) {
+    const auto g = paperGrain(rng);
+    const geom::Pose pose = pressedAgainst(g, test::randomRotation(rng), 6.3 * u(rng), 0.1 * u(rng), R, 1e-4 + 3e-3 * u(rng));
+    const WallOverlap w = cylinderOverlap(g, pose, wall, ws);
+    ASSERT_GT(w.volume, 0.0);
+    const double h = 1e-8;
+    const double in = cylinderOverlap(g, {pose.q, pose.t - h * w.normal}, wall, ws).volume;
+    const double out = cylinderOverlap(g, {pose.q, pose.t + h * w.normal}, wall, ws).volume;
+    const double ref = (in - out) / (2 * h);
+    worst = std::max(worst, std::abs(w.area - ref) / ref);
+    EXPECT_NEAR(w.area, ref, 1e-5 * ref) << k;
+  }
+  std::printf("cylinder: projected area vs the volume's central difference over 60 grains: worst rel %.3g\n", worst);
 }
 
 TEST(CylinderWall, PaperGrainsWithinHalfAPercentOfFineQuadrature) {

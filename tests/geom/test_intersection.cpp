@@ -4,11 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <new>
+#include <utility>
+#include <vector>
 
 using namespace ballast::geom;
 
@@ -105,6 +108,47 @@ TEST(Intersection, RotatedCubesGiveOctagonalPrism) {
     EXPECT_NEAR((in.normal - Vec3::UnitZ()).norm(), 0.0, 1e-12);
     EXPECT_EQ(in.faceCount(), 10);
   }
+}
+
+TEST(Intersection, ProjectedAreaIsTheVolumesGrowthPerUnitApproach) {
+  // Face-face slab, the octagonal prism, a cube's corner (an equilateral triangle of side d sqrt(6))
+  // and edge (a 2d x 1 strip) pressed d into a face.
+  const double d = 0.1, octagon = 2.0 * (std::sqrt(2.0) - 1.0);
+  const ConvexPolyhedron wide = test::box(Vec3(-2, -2, -1), Vec3(2, 2, 1));
+  const ConvexPolyhedron cube = test::unitCube();
+  const Quat corner = Quat::FromTwoVectors(-Vec3(1, 1, 1).normalized(), -Vec3::UnitZ());
+  const Quat edge(Eigen::AngleAxisd(M_PI / 4, Vec3::UnitX()));
+  for (const IntersectOptions& opt : {IntersectOptions{}, kDual}) {
+    EXPECT_NEAR(intersect(test::box(Vec3(0, 0, 0), Vec3(1, 1, 1)), Pose{}, test::box(Vec3(-1, -1, 0.9), Vec3(2, 2, 2)), Pose{}, opt)
+                    .projectedArea, 1.0, 1e-14);
+    EXPECT_NEAR(intersect(cube, Pose{}, cube, Pose{Quat(Eigen::AngleAxisd(M_PI / 4, Vec3::UnitZ())), Vec3(0, 0, 0.8)}, opt)
+                    .projectedArea, octagon, 1e-12);
+    EXPECT_NEAR(intersect(wide, Pose{}, cube, Pose{corner, Vec3(0, 0, 1 + std::sqrt(3.0) / 2 - d)}, opt).projectedArea,
+                1.5 * std::sqrt(3.0) * d * d, 1e-14);
+    EXPECT_NEAR(intersect(wide, Pose{}, cube, Pose{edge, Vec3(0, 0, 1 + std::sqrt(0.5) - d)}, opt).projectedArea, 2 * d, 1e-14);
+  }
+  // Random pairs: the central difference of the volume as B moves by +-h along the normal (the volume
+  // is piecewise cubic in the approach, so the difference's error is O(h^2)).
+  std::mt19937_64 rng(77);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int checked = 0;
+  double worst = 0.0;
+  const double h = 1e-7;
+  for (int k = 0; k < 300; ++k) {
+    const ConvexPolyhedron a = test::randomGrain(rng), b = test::randomGrain(rng);
+    const Pose pa{test::randomRotation(rng), Vec3(u(rng), u(rng), u(rng))};
+    const Pose pb{test::randomRotation(rng), pa.t + Vec3(u(rng), u(rng), u(rng)).normalized() * (0.02 + 0.012 * u(rng))};
+    const Intersection in = intersect(a, pa, b, pb);
+    if (in.volume == 0.0) continue;
+    ++checked;
+    const Pose closer{pb.q, pb.t - h * in.normal}, farther{pb.q, pb.t + h * in.normal};
+    const double ref = (intersect(a, pa, b, closer).volume - intersect(a, pa, b, farther).volume) / (2 * h);
+    worst = std::max(worst, std::abs(in.projectedArea - ref) / ref);
+    EXPECT_NEAR(in.projectedArea, ref, 1e-6 * ref) << "pair " << k;
+    EXPECT_NEAR(intersect(a, pa, b, pb, kDual).projectedArea, in.projectedArea, 1e-8 * in.projectedArea) << "pair " << k;
+  }
+  EXPECT_GT(checked, 150);
+  std::printf("projected area vs the volume's central difference over %d pairs: worst rel %.3g\n", checked, worst);
 }
 
 TEST(Intersection, RandomPairsInvariants) {

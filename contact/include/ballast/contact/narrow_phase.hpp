@@ -32,6 +32,7 @@ struct ContactGeometry {
   Vec3 normal = Vec3::Zero();  // unit, from A towards B
   geom::NormalSource normalSource = geom::NormalSource::None;
   double capDepth = -1.0;  // capped by one face (plane walls always): the centroid's depth below it; -1: not
+  double area = 0.0;       // the overlap projected on the contact plane, m^2 (the "area" shear model's A_c)
 };
 
 // Persistent state of one candidate pair, kept while the broad phase reports the pair.

@@ -40,6 +40,7 @@ struct WallOverlap {
   Vec3 centroid = Vec3::Zero(); // world
   Vec3 normal = Vec3::Zero();   // unit, from the wall into the domain, at the centroid
   double capDepth = -1.0;       // plane: the centroid's depth below the plane (a Winkler foundation); -1: cylinder
+  double area = 0.0;            // the overlap projected on the plane normal to `normal`, m^2
 };
 
 // Reused scratch space so that the overlap routines allocate nothing once warm.
@@ -56,7 +57,8 @@ struct WallWorkspace {
 };
 
 // Exact: every face of the grain is clipped to the far side of the plane and the pieces are summed as
-// tetrahedra with their apex on the plane (the cap contributes nothing then).
+// tetrahedra with their apex on the plane (the cap contributes nothing then). The projected area is
+// the cap's, minus the pieces' area vectors along the normal.
 WallOverlap planeOverlap(const geom::ConvexPolyhedron& shape, const geom::Pose& pose, const Wall& wall,
                          WallWorkspace& ws);
 
@@ -65,7 +67,9 @@ WallOverlap planeOverlap(const geom::ConvexPolyhedron& shape, const geom::Pose& 
 // circular sectors). No polygonal facets: the result is invariant under rotation about the axis and
 // smooth as the grain moves. Faces within 1e-7 of vertical are left out (they contribute
 // O(|n_z|), below 1e-12 m^3 for paper grains). Zero, after one pass over the vertices, when every vertex
-// is inside. See docs/contact.md.
+// is inside. The projected area is that of the cylinder's patch inside the grain: minus the sum of the
+// faces' outside parts' area vectors along the normal; a face within 1e-7 of vertical has its outside
+// part taken beyond the chord its plane cuts at its first vertex (an error O(|n_z|)). See docs/contact.md.
 WallOverlap cylinderOverlap(const geom::ConvexPolyhedron& shape, const geom::Pose& pose, const Wall& wall,
                             WallWorkspace& ws);
 

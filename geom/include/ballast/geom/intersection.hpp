@@ -44,6 +44,12 @@ struct Intersection {
   // this is the centroid's depth below that plane (>= 0): the volumetric law on such a contact is a
   // Winkler foundation on the face, of potential kn V capDepth. -1 otherwise.
   double capDepth = -1.0;
+  // The intersection projected on the contact plane: |normal . (sum of the area vectors of its A-faces)|,
+  // m^2; 0 when volume == 0. It is dV/d(approach), the growth of the volume as B moves towards A along
+  // the normal (the B-faces sweep the volume), so kn times it is the normal law's stiffness. For a
+  // lens-shaped overlap, whose faces from each grain all look towards the other, it is also the
+  // overlap's shadow on the plane.
+  double projectedArea = 0.0;
 
   // The intersection polyhedron (empty when IntersectOptions::polyhedron is false).
   std::vector<Vec3> vertices;
