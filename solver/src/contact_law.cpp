@@ -28,20 +28,27 @@ ContactForce contactForce(const contact::ContactGeometry& c, const ContactMotion
   const Vec3& n = c.normal;
   const Vec3 vrel = (m.vb + m.wb.cross(c.point - m.xb)) - (m.wall ? m.va : Vec3(m.va + m.wa.cross(c.point - m.xa)));
   const double fn = p.kn * c.volume;
+  const double ks = p.ksPerArea > 0.0 ? p.ksPerArea * c.area : p.ks;
 
   Vec3 fs = Vec3::Zero();
   if (!c.isNew) {
     fs = rotateOnto(h.shear, h.normal, n);
     fs = rotateAbout(fs, n, 0.5 * dt * n.dot(m.wa + m.wb));
     fs -= n * n.dot(fs);
+    // A spring whose stiffness changes under a carried force stores a different energy without any work
+    // done: the balance books the difference (zero while ks stays the same, as in the paper's model).
+    if (ks != h.ks) {
+      const double f2 = fs.squaredNorm();
+      out.stiffnessWork = (ks > 0.0 ? f2 / (2.0 * ks) : 0.0) - (h.ks > 0.0 ? f2 / (2.0 * h.ks) : 0.0);
+    }
   }
   const Vec3 vt = vrel - n * n.dot(vrel);
-  fs -= p.ks * dt * vt;
+  fs -= ks * dt * vt;
   const double cap = p.tanPhi * fn;
   const double trial = fs.norm();
   if (trial > cap) {
     // The slip (trial - cap) / ks happens against the capped force.
-    out.frictionWork = p.ks > 0.0 ? cap * (trial - cap) / p.ks : 0.0;
+    out.frictionWork = ks > 0.0 ? cap * (trial - cap) / ks : 0.0;
     fs *= trial > 0.0 ? cap / trial : 0.0;
     out.sliding = true;
   }
@@ -61,6 +68,8 @@ ContactForce contactForce(const contact::ContactGeometry& c, const ContactMotion
   h.normal = n;
   h.point = c.point;
   h.shear = fs;
+  h.ks = ks;
+  out.ks = ks;
 
   const Vec3 f = fn * n + fs;
   out.force = f;

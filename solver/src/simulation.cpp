@@ -23,6 +23,8 @@ Simulation::Simulation(std::vector<geom::ConvexPolyhedron> shapes, std::vector<M
     : shapes_(std::move(shapes)), options_(options) {
   if (materials.empty()) throw std::invalid_argument("a simulation needs at least one material");
   for (const Material& m : materials) validate(m);
+  if (!(options_.shearAlpha > 0.0) || !std::isfinite(options_.shearAlpha))
+    throw std::invalid_argument("the area shear model's alpha must be positive");
   double radiusSum = 0.0;
   for (size_t i = 0; i < shapes_.size(); ++i) {
     measureShape(static_cast<int>(i));
@@ -92,7 +94,11 @@ void Simulation::rebuildParams() {
   const size_t n = state_.materials.size();
   params_.assign(n * n, {});
   for (size_t i = 0; i < n; ++i)
-    for (size_t j = 0; j < n; ++j) params_[i * n + j] = combine(state_.materials[i], state_.materials[j]);
+    for (size_t j = 0; j < n; ++j) {
+      ContactParams& p = params_[i * n + j];
+      p = combine(state_.materials[i], state_.materials[j]);
+      if (options_.shearModel == ShearModel::Area) p.ksPerArea = options_.shearAlpha * p.kn;
+    }
 }
 
 void Simulation::setMaterial(int index, const Material& m) {

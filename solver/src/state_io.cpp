@@ -51,14 +51,15 @@ WallBody restoreWallBody(ByteReader& r) {
 
 void saveEnergies(ByteWriter& w, const Energies& e) {
   for (double v : {e.kinetic, e.elasticNormal, e.elasticShear, e.friction, e.damping, e.gravityWork, e.loadWork,
-                   e.removed, e.crushing, e.separated, e.initial, e.winkler, e.cappedNormal})
+                   e.removed, e.crushing, e.separated, e.initial, e.winkler, e.cappedNormal, e.stiffnessWork})
     w.put(v);
 }
 
 Energies restoreEnergies(ByteReader& r) {
   Energies e;
   for (double* v : {&e.kinetic, &e.elasticNormal, &e.elasticShear, &e.friction, &e.damping, &e.gravityWork,
-                    &e.loadWork, &e.removed, &e.crushing, &e.separated, &e.initial, &e.winkler, &e.cappedNormal})
+                    &e.loadWork, &e.removed, &e.crushing, &e.separated, &e.initial, &e.winkler, &e.cappedNormal,
+                    &e.stiffnessWork})
     *v = r.get<double>("energies");
   return e;
 }
@@ -105,6 +106,7 @@ void Simulation::saveState(ByteWriter& w) const {
   w.put(o.damping), w.put(o.threads), w.put(o.margin);
   w.put(static_cast<std::uint8_t>(o.narrow.method));
   w.putBool(o.narrow.useCentroidHint);
+  w.put(static_cast<std::uint8_t>(o.shearModel)), w.put(o.shearAlpha);
   const SimulationState& s = state_;
   w.put<std::uint64_t>(s.materials.size());
   for (const Material& m : s.materials) {
@@ -127,7 +129,7 @@ void Simulation::saveState(ByteWriter& w) const {
   w.put<std::uint64_t>(s.histories.size());
   for (const ContactHistory& h : s.histories) {
     geom::save(w, h.shear), geom::save(w, h.normal), geom::save(w, h.point);
-    w.put(h.normalForce), w.put(h.normalEnergy);
+    w.put(h.normalForce), w.put(h.normalEnergy), w.put(h.ks);
   }
   w.putVector(s.freeSlots);
   saveEnergies(w, s.energy);
@@ -150,6 +152,8 @@ std::unique_ptr<Simulation> Simulation::restoreState(ByteReader& r, int threads)
   o.damping = r.get<double>("options"), o.threads = r.get<int>("options"), o.margin = r.get<double>("options");
   o.narrow.method = r.getEnum<geom::IntersectMethod>("options", 1);
   o.narrow.useCentroidHint = r.getBool("options");
+  o.shearModel = r.getEnum<ShearModel>("options", 1);
+  o.shearAlpha = r.get<double>("options");
   if (threads > 0) o.threads = threads;
   std::vector<Material> materials(r.getCount("materials", 40));
   for (Material& m : materials) {
@@ -206,6 +210,7 @@ std::unique_ptr<Simulation> Simulation::restoreState(ByteReader& r, int threads)
     h.shear = geom::restoreVec3(r, "contact history"), h.normal = geom::restoreVec3(r, "contact history");
     h.point = geom::restoreVec3(r, "contact history");
     h.normalForce = r.get<double>("contact history"), h.normalEnergy = r.get<double>("contact history");
+    h.ks = r.get<double>("contact history");
   }
   s.freeSlots = r.getVector<int>("free history slots");
   const int slots = static_cast<int>(s.histories.size());

@@ -67,8 +67,7 @@ void Simulation::assignHistories() {
     const ContactHistory& h = state_.histories[e.shearSlot];
     // A contact that ends because a grain was removed takes its stored energy out of the system; one
     // that separates has (ideally) none left, and what is left is booked as `separated`.
-    const int matA = e.isWall ? state_.walls[e.a].spec.wall.material : b.material[e.a];
-    const double ks = params(matA, b.material[e.b]).ks;
+    const double ks = h.ks;
     const double stored = h.normalEnergy + (ks > 0.0 ? h.shear.squaredNorm() / (2.0 * ks) : 0.0);
     if (!b.alive[e.b] || (!e.isWall && !b.alive[e.a])) {
       // A grain that split releases its contacts' energy (the crushing term); a removed one takes it away.
@@ -165,7 +164,7 @@ void Simulation::accumulate() {
   std::fill(bodyForce_.begin(), bodyForce_.end(), Vec3::Zero());
   std::fill(bodyTorque_.begin(), bodyTorque_.end(), Vec3::Zero());
   for (WallBody& w : state_.walls) w.contactForce.setZero();
-  double elasticN = 0.0, elasticS = 0.0, friction = 0.0, forceSum = 0.0, winkler = 0.0, capped = 0.0;
+  double elasticN = 0.0, elasticS = 0.0, friction = 0.0, forceSum = 0.0, winkler = 0.0, capped = 0.0, stiffness = 0.0;
   int sliding = 0;
   for (int k = 0; k < nc; ++k) {
     const bool isWall = k >= static_cast<int>(gc.size());
@@ -184,16 +183,18 @@ void Simulation::accumulate() {
     }
     const ContactHistory& h = state_.histories[c.shearSlot];
     const ContactParams& p = params(matA, b.material[c.b]);
-    const double ks = p.ks;
+    const double ks = f.ks;
     elasticN += h.normalEnergy;
     if (c.capDepth >= 0.0) winkler += p.kn * c.volume * c.capDepth, capped += h.normalEnergy;
     if (ks > 0.0) elasticS += f.shear * f.shear / (2.0 * ks);
     friction += f.frictionWork;
+    stiffness += f.stiffnessWork;
     forceSum += f.force.norm();
     sliding += f.sliding ? 1 : 0;
   }
   Energies& e = state_.energy;
   e.friction += friction;
+  e.stiffnessWork += stiffness;
   e.elasticNormal = elasticN;
   e.elasticShear = elasticS;
   e.winkler = winkler;

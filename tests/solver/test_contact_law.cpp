@@ -321,6 +321,63 @@ TEST(ContactLaw, ShearHistoriesAreRecycled) {
   EXPECT_EQ(sim.state().histories.size(), 1u);
 }
 
+TEST(ContactLaw, TheAreaShearModelsStiffnessIsAlphaKnTimesTheProjectedArea) {
+  // One contact with normal +z, its overlap projected on the contact plane 3 cm^2, B sliding along x.
+  contact::ContactGeometry c;
+  c.isNew = true, c.volume = 1e-7, c.point = Vec3(0, 0, 0.01), c.normal = Vec3::UnitZ(), c.area = 3e-4;
+  ContactMotion m;
+  m.xb = Vec3(0, 0, 0.03), m.vb = Vec3(0.2, 0, 0);
+  const double kn = 1.5e10, alpha = 0.857, dt = 1e-6;
+  ContactParams area{kn, 1.5e5, 10.0, alpha * kn};
+  ContactHistory h;
+  ContactForce f = contactForce(c, m, area, dt, h);
+  const double ks = alpha * kn * 3e-4;
+  EXPECT_EQ(f.ks, ks);
+  EXPECT_EQ(h.ks, ks);
+  EXPECT_NEAR((f.force - Vec3(-ks * 0.2 * dt, 0, kn * 1e-7)).norm(), 0.0, 1e-15 * kn * 1e-7);
+  EXPECT_EQ(f.stiffnessWork, 0.0);  // a new contact carries no force
+  // The area doubles at rest: the carried force stays, its stored energy halves, and the balance is told.
+  const double fs = ks * 0.2 * dt;
+  c.isNew = false, c.area = 6e-4;
+  m.vb = Vec3::Zero();
+  f = contactForce(c, m, area, dt, h);
+  EXPECT_NEAR(f.shear, fs, 1e-15 * fs);
+  EXPECT_NEAR(f.stiffnessWork, fs * fs / (4.0 * ks) - fs * fs / (2.0 * ks), 1e-12 * fs * fs / ks);
+  EXPECT_EQ(h.ks, 2.0 * ks);
+  // The paper's model ignores the area: ks is the materials'.
+  ContactParams paper{kn, 1.5e5, 10.0, 0.0};
+  ContactHistory hp;
+  c.isNew = true, m.vb = Vec3(0.2, 0, 0);
+  f = contactForce(c, m, paper, dt, hp);
+  EXPECT_EQ(f.ks, 1.5e5);
+  EXPECT_NEAR(f.shear, 1.5e5 * 0.2 * dt, 1e-15);
+  c.isNew = false, c.area = 1e-5;
+  EXPECT_EQ(contactForce(c, m, paper, dt, hp).stiffnessWork, 0.0);
+}
+
+TEST(ContactLaw, UnderTheAreaModelAFlatBlockShearsWithAlphaTimesItsNormalStiffness) {
+  // A 4 cm cube resting face-down on the floor: A_c is its face, so ks = alpha kn (4 cm)^2 (kn of the
+  // pair), against the
+  // materials' ks, which the model does not use. A slow tangential push: the block's shear force after
+  // n steps of tangential speed v is ks v n dt, as long as it sticks.
+  SimulationOptions o;
+  o.damping = 0.0, o.gravity = Vec3::Zero(), o.shearModel = ShearModel::Area, o.shearAlpha = 0.5;
+  const double a = 0.04, kn = 1.5e10;
+  Simulation sim({box(Vec3(a, a, a))}, {material("m", kn, 123.0, 0.5, 2600)}, o);
+  sim.addWall(planeWall(Vec3::Zero(), Vec3::UnitZ(), 0));
+  GrainSpec g;
+  g.pose.t = Vec3(0, 0, a / 2 - 1e-4);
+  g.blocked = BlockAll;
+  g.velocity = Vec3(1e-3, 0, 0);
+  sim.addGrain(g);
+  sim.setTimeStep(1e-6);
+  for (int i = 0; i < 10; ++i) sim.step();
+  ASSERT_EQ(sim.wallContacts().size(), 1u);
+  EXPECT_NEAR(sim.wallContacts()[0].area, a * a, 1e-12 * a * a);
+  const double ks = 0.5 * (kn / 2) * a * a;  // the grain and the wall, both of kn, in series
+  EXPECT_NEAR(sim.wall(0).contactForce.x(), ks * 1e-3 * 10 * 1e-6, 1e-9 * ks * 1e-8);
+}
+
 TEST(TimeFunction, TablesAndPulses) {
   const TimeFunction t = TimeFunction::table({0.0, 1.0, 3.0}, {0.0, 10.0, 0.0});
   EXPECT_DOUBLE_EQ(t(-1.0), 0.0);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 namespace ballast::solver {
@@ -13,12 +14,14 @@ using test::material;
 using test::planeWall;
 
 // Grains dropped into a 0.18 m square box (nothing overlaps at the start), bouncing, rolling and sliding on each other and the walls.
-std::unique_ptr<Simulation> boxOfGrains(double damping, int count, std::uint64_t seed) {
+std::unique_ptr<Simulation> boxOfGrains(double damping, int count, std::uint64_t seed,
+                                        ShearModel shear = ShearModel::Paper) {
   std::mt19937_64 rng(seed);
   std::vector<geom::ConvexPolyhedron> shapes;
   for (int i = 0; i < count; ++i) shapes.push_back(test::paperGrain(rng));
   SimulationOptions o;
   o.damping = damping;
+  o.shearModel = shear;
   auto sim = std::make_unique<Simulation>(shapes, std::vector{material("ballast", 1.5e10, 1.5e5, 0.5, 2600),
                                                               material("steel", 1.5e11, 1.5e6, 0.4, 7800)},
                                           o);
@@ -58,6 +61,20 @@ TEST(Energy, BalanceClosesWithoutDamping) {
   EXPECT_LT(std::abs(e.balance()), 0.01 * e.scale()) << "kinetic " << e.kinetic << " elastic " << e.elasticNormal << "+"
                                                     << e.elasticShear << " friction " << e.friction << " gravity "
                                                     << e.gravityWork << " initial " << e.initial;
+}
+
+TEST(Energy, BalanceClosesUnderTheAreaShearModel) {
+  // Shear stiffness follows each contact's area: the carried forces' stored energy changes without work,
+  // and the balance books that as stiffness_work.
+  auto sim = boxOfGrains(0.0, 12, 5, ShearModel::Area);
+  const int n = static_cast<int>(0.15 / sim->dt());
+  for (int i = 0; i < n; ++i) sim->step();
+  const Energies& e = sim->energy();
+  EXPECT_GT(e.friction, 0.02 * e.scale());
+  EXPECT_NE(e.stiffnessWork, 0.0);
+  EXPECT_LT(std::abs(e.balance()), 0.01 * e.scale()) << "stiffness work " << e.stiffnessWork << " friction " << e.friction
+                                                    << " gravity " << e.gravityWork;
+  std::printf("area shear model: balance %.3g of %.3g J, stiffness work %.3g J\n", e.balance(), e.scale(), e.stiffnessWork);
 }
 
 TEST(Energy, BalanceClosesWithCundallDamping) {

@@ -16,6 +16,7 @@ struct ContactHistory {
   Vec3 point = Vec3::Zero();   // contact point of that step
   double normalForce = 0.0;    // |Fn| of that step
   double normalEnergy = 0.0;   // integral of Fn . d(approach), trapezoidal in time
+  double ks = 0.0;             // shear stiffness of that step, N/m
 };
 
 // Force of one contact of this step.
@@ -27,6 +28,8 @@ struct ContactForce {
   double shear = 0.0;          // |Fs|
   bool sliding = false;        // at the Coulomb cap
   double frictionWork = 0.0;   // dissipated by this step's slip
+  double ks = 0.0;             // this step's shear stiffness, N/m
+  double stiffnessWork = 0.0;  // change of |Fs|^2 / (2 ks) of the carried force as ks changed (area model)
 };
 
 // Motion of the two sides of a contact at the time of the step (the grains' half-step velocities).
@@ -37,8 +40,9 @@ struct ContactMotion {
 };
 
 // The force of contact `c` with parameters `p` over a step `dt`; updates the contact's history `h`
-// (shear, normal, |Fn| and the normal energy). Last step's shear is turned with the normal and with the
-// pair's common rotation about it, then grows by the tangential relative displacement, then is capped.
+// (shear, normal, |Fn|, the normal energy and ks). Last step's shear is turned with the normal and with
+// the pair's common rotation about it, then grows by the tangential relative displacement times this
+// step's ks, then is capped.
 ContactForce contactForce(const contact::ContactGeometry& c, const ContactMotion& m, const ContactParams& p, double dt,
                           ContactHistory& h);
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
 #include <string>
 
 namespace ballast::solver {
@@ -15,11 +16,18 @@ struct Material {
   double density = 2600.0;  // kg/m^3
 };
 
+// The shear stiffness of a contact. Paper: the materials' ks (N/m), whatever the contact's size, as the
+// paper's Table 1 gives it. Area: ks = alpha kn A_c, with A_c the overlap projected on the contact
+// plane, so that shear is alpha times as stiff as the normal law, whose stiffness d|Fn|/d(approach)
+// is kn A_c.
+enum class ShearModel : std::uint8_t { Paper, Area };
+
 // Parameters of the contact between two materials, precomputed per material pair.
 struct ContactParams {
   double kn = 0.0;
   double ks = 0.0;
   double tanPhi = 0.0;
+  double ksPerArea = 0.0;  // > 0: the area model's alpha kn, N/m^3 (ks = ksPerArea A_c); 0: ks
 };
 
 // Throws std::invalid_argument naming the material unless kn and density are > 0 and ks and the

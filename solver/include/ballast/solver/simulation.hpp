@@ -47,6 +47,10 @@ struct SimulationOptions {
   int threads = 1;
   double margin = -1.0;     // broad-phase box margin, m; < 0: 1 % of the mean grain bounding radius
   contact::NarrowOptions narrow;
+  ShearModel shearModel = ShearModel::Paper;
+  // The area model's ks / (kn A_c): Mindlin's ratio of tangential to normal contact stiffness,
+  // 2 (1 - nu) / (2 - nu), at nu = 0.25 (granite).
+  double shearAlpha = 0.857;
 };
 
 // Everything a bit-exact restart needs besides the pipeline's pair caches.
