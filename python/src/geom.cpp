@@ -124,6 +124,8 @@ void bindGeom(py::module_& m) {
 
   py::class_<geom::Intersection>(m, "Intersection", "The intersection of two posed convex polyhedra, world coordinates")
       .def_readonly("volume", &geom::Intersection::volume)
+      .def_readonly("projected_area", &geom::Intersection::projectedArea,
+                    "The overlap projected on the contact plane: its volume's growth per unit approach, m^2")
       .def_property_readonly("centroid", [](const geom::Intersection& i) { return vector(i.centroid); })
       .def_property_readonly("normal", [](const geom::Intersection& i) { return vector(i.normal); }, "Unit, from A towards B")
       .def_property_readonly("normal_source", [](const geom::Intersection& i) { return normalSourceName(i.normalSource); })

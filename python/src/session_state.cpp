@@ -45,13 +45,13 @@ py::dict contactDict(const Simulation& sim, std::span<const contact::ContactGeom
                      const char* aName, const char* bName) {
   const size_t n = c.size();
   std::vector<int> a(n), b(n), age(n);
-  std::vector<double> volume(n), fn(n), fs(n);
+  std::vector<double> volume(n), area(n), fn(n), fs(n), ks(n);
   std::vector<Vec3> point(n), normal(n), force(n), shear(n);
   std::vector<std::uint8_t> sliding(n);
   for (size_t k = 0; k < n; ++k) {
     a[k] = c[k].a, b[k] = c[k].b, age[k] = c[k].age;
-    volume[k] = c[k].volume, point[k] = c[k].point, normal[k] = c[k].normal;
-    force[k] = f[k].force, fn[k] = f[k].normal, fs[k] = f[k].shear;
+    volume[k] = c[k].volume, area[k] = c[k].area, point[k] = c[k].point, normal[k] = c[k].normal;
+    force[k] = f[k].force, fn[k] = f[k].normal, fs[k] = f[k].shear, ks[k] = f[k].ks;
     shear[k] = c[k].shearSlot >= 0 ? sim.state().histories[static_cast<size_t>(c[k].shearSlot)].shear : Vec3::Zero();
     sliding[k] = f[k].sliding ? 1 : 0;
   }
@@ -61,10 +61,12 @@ py::dict contactDict(const Simulation& sim, std::span<const contact::ContactGeom
   d["point"] = vectors(point);
   d["normal"] = vectors(normal);
   d["volume"] = array<double>(volume);
+  d["area"] = array<double>(area);
   d["force"] = vectors(force);
   d["normal_force"] = array<double>(fn);
   d["shear_force"] = vectors(shear);
   d["shear_magnitude"] = array<double>(fs);
+  d["ks"] = array<double>(ks);
   d["sliding"] = array<std::uint8_t>(sliding).attr("astype")("bool");
   d["age"] = array<int>(age);
   return d;
@@ -200,7 +202,8 @@ void bindSessionState(py::module_& m, py::class_<PySession>& c) {
 
   c.def("contacts", [](PySession& p) { const Simulation& s = p.sim(); return contactDict(s, s.contacts(), s.contactForces(), "a", "b"); },
         "Grain pairs touching this step: a < b body ids, point (centroid of the overlap), normal (a to b), volume "
-        "(overlap, m^3), force (on b), normal_force |Fn|, shear_force (vector on b), shear_magnitude, sliding, age");
+        "(overlap, m^3), area (the overlap projected on the contact plane, m^2), force (on b), normal_force |Fn|, "
+        "shear_force (vector on b), shear_magnitude, ks (this step's shear stiffness, N/m), sliding, age");
   c.def("wall_contacts", [](PySession& p) {
     const Simulation& s = p.sim();
     return contactDict(s, s.wallContacts(), s.wallContactForces(), "wall", "grain");
@@ -212,6 +215,7 @@ void bindSessionState(py::module_& m, py::class_<PySession>& c) {
     d["friction"] = e.friction, d["damping"] = e.damping, d["gravity_work"] = e.gravityWork, d["load_work"] = e.loadWork;
     d["removed"] = e.removed, d["crushing"] = e.crushing, d["separated"] = e.separated, d["initial"] = e.initial;
     d["balance"] = e.balance(), d["winkler"] = e.winkler, d["capped_normal"] = e.cappedNormal;
+    d["stiffness_work"] = e.stiffnessWork;
     return d;
   }, "The energy account, J (docs/solver.md)");
   c.def_property_readonly("measures", [](PySession& p) {

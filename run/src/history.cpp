@@ -38,6 +38,7 @@ double columnValue(const SceneColumn& c, const solver::Simulation& sim, int stag
     case K::Separated: return e.separated;
     case K::Winkler: return e.winkler;
     case K::CappedNormal: return e.cappedNormal;
+    case K::StiffnessWork: return e.stiffnessWork;
     default: break;
   }
   if (c.kind >= K::WallForce && c.kind <= K::WallZ) {

@@ -226,6 +226,9 @@ class OedometerReport : public Report {
     j["threads"] = v.sim.options().threads;
     j["dt"] = v.sim.dt();
     j["ballast_kn"] = fill ? s.materials[fill->material].kn : s.materials.front().kn;
+    const bool area = v.sim.options().shearModel == solver::ShearModel::Area;
+    j["shear_model"] = area ? "area" : "paper";
+    if (area) j["shear_alpha"] = v.sim.options().shearAlpha;
     int placed = 0, trials = 0;
     for (const FillReport& f : v.fills) placed += f.placed, trials += f.trials;
     j["grains_placed"] = placed;
@@ -264,7 +267,7 @@ class OedometerReport : public Report {
                    {"friction", e.friction},       {"damping", e.damping},              {"removed", e.removed},
                    {"crushing", e.crushing},       {"separated", e.separated},          {"gravity_work", e.gravityWork},
                    {"load_work", e.loadWork},      {"initial", e.initial},              {"balance", e.balance()},
-                   {"capped_normal", e.cappedNormal}, {"winkler", e.winkler}};
+                   {"capped_normal", e.cappedNormal}, {"winkler", e.winkler}, {"stiffness_work", e.stiffnessWork}};
     if (crushed) {
       j["crushing"] = {{"criterion", st.crushing.criterion == solver::CrushingOptions::Criterion::MaxShear ? "max_shear" : "tensile"},
                        {"sigma0", st.crushing.sigma0},

@@ -388,11 +388,13 @@ class Runner {
                       sim.measures().unbalanced, sim.measures().contacts, sim.measures().wallContacts));
     // The crushing term is named only when a scene crushes, so that other runs' logs read as before.
     const bool crushes = sim.state().crushing.criterion != solver::CrushingOptions::Criterion::None || e.crushing != 0.0;
+    // Likewise the work of shear stiffness changes, for the area shear model.
+    const bool stiffening = sim.options().shearModel != solver::ShearModel::Paper || e.stiffnessWork != 0.0;
     log_->line(format("  energy: kinetic %.4g, elastic %.4g + %.4g, friction %.4g, damping %.4g, removed %.4g%s, "
-                      "left by separated contacts %.4g; gravity work %.4g, load work %.4g, initial %.4g; balance %.3g (%.2g %% of %.4g)",
+                      "left by separated contacts %.4g; gravity work %.4g, load work %.4g%s, initial %.4g; balance %.3g (%.2g %% of %.4g)",
                       e.kinetic, e.elasticNormal, e.elasticShear, e.friction, e.damping, e.removed,
                       crushes ? format(", crushing %.4g", e.crushing).c_str() : "", e.separated, e.gravityWork, e.loadWork,
-                      e.initial, e.balance(), e.scale() > 0 ? 100.0 * std::abs(e.balance()) / e.scale() : 0.0, e.scale()));
+                      stiffening ? format(", shear stiffness changes %.4g", e.stiffnessWork).c_str() : "", e.initial, e.balance(), e.scale() > 0 ? 100.0 * std::abs(e.balance()) / e.scale() : 0.0, e.scale()));
     log_->line(format("  normal law on contacts capped by one face: integrated work %.4g J, Winkler potential %.4g J "
                       "(the law's unreturned work there: %.3g J)",
                       e.cappedNormal, e.winkler, e.cappedNormal - e.winkler));

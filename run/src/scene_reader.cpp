@@ -169,6 +169,17 @@ void Parser::simulation(Table& root) {
     if (*m < 0.0) t.fail(*s->get("margin"), "margin", "must be >= 0");
     o.margin = *m;
   }
+  if (auto m = t.string("shear_model")) {
+    if (*m == "paper") o.shearModel = solver::ShearModel::Paper;
+    else if (*m == "area") o.shearModel = solver::ShearModel::Area;
+    else t.fail(*s->get("shear_model"), "shear_model", "expected \"paper\" or \"area\"");
+  }
+  if (auto a = t.number("shear_alpha")) {
+    if (o.shearModel != solver::ShearModel::Area)
+      t.fail(*s->get("shear_alpha"), "shear_alpha", "is the \"area\" shear model's: set shear_model = \"area\"");
+    if (!(*a > 0.0)) t.fail(*s->get("shear_alpha"), "shear_alpha", "must be positive");
+    o.shearAlpha = *a;
+  }
   t.finish();
 }
 
@@ -407,7 +418,8 @@ SceneColumn Parser::column(Table& t, const toml::node& n, const std::string& nam
       {"coordination", K::Coordination}, {"grains", K::Grains},
       {"crushing", K::Crushing},  {"splits", K::Splits},
       {"fines_mass", K::FinesMass}, {"separated", K::Separated},
-      {"winkler", K::Winkler},    {"capped_normal", K::CappedNormal}};
+      {"winkler", K::Winkler},    {"capped_normal", K::CappedNormal},
+      {"stiffness_work", K::StiffnessWork}};
   static const std::map<std::string, K> wall = {
       {"force", K::WallForce},   {"fx", K::WallFx}, {"fy", K::WallFy}, {"fz", K::WallFz},
       {"displacement", K::WallDisplacement}, {"velocity", K::WallVelocity}, {"applied", K::WallApplied},

@@ -49,6 +49,7 @@ def test_overlapping_cubes_volume_centroid_and_normal_are_exact():
         assert np.array_equal(r.centroid, [0.375, 0, 0])
         assert np.array_equal(r.normal, [1, 0, 0])  # from A towards B
         assert r.normal_source == "boundary_fit"
+        assert r.projected_area == 1.0  # the unit square the overlap grows by per unit approach
     r = ballast.intersect(a, None, b, ballast.Pose(position=[0.75, 0, 0]))
     # The four edges of the face x = 0.5 of A where B's side faces meet it... or B's face x = 0.25.
     assert r.boundary.shape == (4, 2, 3)

@@ -120,6 +120,8 @@ def test_state_arrays_hold_the_right_numbers(work):
     assert c["normal_force"][0] == pytest.approx(KN_STEEL_BALLAST * c["volume"][0], rel=1e-12)
     assert c["force"][0] == pytest.approx([0, 0, c["normal_force"][0]], rel=1e-12, abs=1e-9)
     assert c["point"][0, 2] == pytest.approx(-depth / 2, rel=1e-9)
+    assert c["area"][0] == pytest.approx(0.04 * 0.04, rel=1e-12)  # the slab's cross-section
+    assert c["ks"][0] == pytest.approx(1.5e6 * 1.5e7 / (1.5e6 + 1.5e7), rel=1e-12)  # the materials' ks in series (paper's model)
     assert np.array_equal(sim.forces[0], c["force"][0])  # the one contact is the whole resultant
     assert sim.wall("floor")["force"] == pytest.approx(c["normal_force"][0], rel=1e-12)
     assert sim.measures["wall_contacts"] == 1 and sim.measures["contacts"] == 0

@@ -66,6 +66,8 @@ TEST(Corpus, Scene) {
       {"nan-damping.toml", 4, "'simulation.damping': must be finite"},
       {"negative-friction.toml", 9, "'materials[0].friction': a friction angle in radians, in [0, pi/2)"},
       {"negative-margin.toml", 5, "'simulation.margin': must be >= 0"},
+      {"shear-model-unknown.toml", 5, "'simulation.shear_model': expected \"paper\" or \"area\""},
+      {"shear-alpha-without-area-model.toml", 5, "'simulation.shear_alpha': is the \"area\" shear model's: set shear_model = \"area\""},
       {"negative-stage-time-step.toml", 31, "'stages[0].dt': must be positive"},
       {"negative-time-step.toml", 3, "'simulation.dt': must be positive"},
       {"no-grains.toml", 18, "grains: no grains: give yade = FILE, [[grains.place]] or [[grains.fill]] entries"},

@@ -61,7 +61,7 @@ struct SceneColumn {
   enum class Kind {
     Step, Time, Stage, Kinetic, ElasticNormal, ElasticShear, Friction, Damping, GravityWork, LoadWork, Removed,
     Balance, Unbalanced, Contacts, WallContacts, Sliding, Coordination, Grains, Crushing, Splits, FinesMass,
-    Separated, Winkler, CappedNormal,
+    Separated, Winkler, CappedNormal, StiffnessWork,
     WallForce, WallFx, WallFy, WallFz, WallDisplacement, WallVelocity, WallApplied, WallX, WallY, WallZ,
     GrainX, GrainY, GrainZ, GrainVx, GrainVy, GrainVz,
   } kind = Kind::Step;
