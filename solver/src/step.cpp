@@ -278,14 +278,13 @@ std::optional<StopReason> restReached(const StopCondition& stop, const Simulatio
     const int grains = sim.measures().grains;
     if (!(grains > 0 && sim.energy().kinetic / grains < stop.kineticPerGrain)) return std::nullopt;
   }
-  if (stop.restWall >= 0 && stop.restWall < sim.wallCount()) {
+  if (stop.restWall >= 0) {
+    if (stop.restWall >= sim.wallCount()) return std::nullopt;  // a wall not there yet is not at rest
     const WallBody& w = sim.wall(stop.restWall);
     if (stop.wallSpeed > 0.0 && !(std::abs(w.v) < stop.wallSpeed)) return std::nullopt;
     if (stop.wallForce > 0.0) {
-      const Vec3& n = w.spec.wall.normal;
-      const double weight = w.spec.gravity ? w.spec.mass * sim.state().gravity.dot(n) : 0.0;
-      const double load = w.spec.forceIncludesWeight ? w.appliedForce : w.appliedForce + weight;
-      const double net = w.contactForce.dot(n) + load;
+      const double load = wallLoad(w, sim.state().gravity).load;
+      const double net = w.contactForce.dot(w.spec.wall.normal) + load;
       if (!(std::abs(net) < stop.wallForce * std::abs(load))) return std::nullopt;
     }
   }

@@ -24,10 +24,9 @@ double TimeFunction::operator()(double t) const {
     case Kind::Vibration: {
       // Pulses and vibrations act on [start, start + duration] and are `base` outside it.
       if (!(duration > 0.0) || t < start || t > start + duration) return base;
+      if (kind == Kind::Vibration) return base + amplitude * (1.0 - std::cos(2.0 * std::numbers::pi * frequency * (t - start)));
       const double x = (t - start) / duration;
-      const double shape = kind == Kind::HalfSine    ? std::sin(std::numbers::pi * x)
-                           : kind == Kind::Haversine ? 0.5 * (1.0 - std::cos(2.0 * std::numbers::pi * x))
-                                                     : 1.0 - std::cos(2.0 * std::numbers::pi * frequency * (t - start));
+      const double shape = kind == Kind::HalfSine ? std::sin(std::numbers::pi * x) : 0.5 * (1.0 - std::cos(2.0 * std::numbers::pi * x));
       return base + amplitude * shape;
     }
   }

@@ -21,8 +21,8 @@ void moveWalls(std::vector<WallBody>& walls, double time, double dt, const Vec3&
     } else if (w.spec.motion == WallMotion::Force) {
       const double m = w.spec.mass;
       w.appliedForce = w.spec.force(time);
-      const double gravity = w.spec.gravity ? m * gravityField.dot(n) : 0.0;
-      const double push = w.spec.forceIncludesWeight ? w.appliedForce - gravity : w.appliedForce;
+      const WallLoad l = wallLoad(w, gravityField);
+      const double gravity = l.weight, push = l.push;
       const double a = (w.contactForce.dot(n) + push + gravity) / m;
       const double d = w.spec.damping >= 0.0 ? w.spec.damping : damping;
       const double ad = d > 0.0 ? a * (1.0 - d * sign(a * (w.v + 0.5 * dt * a))) : a;

@@ -215,6 +215,12 @@ TEST(ContactLaw, TheRestCriterionWaitsForTheGrainsAndThePlate) {
   // kinetic energy settles at 1772 steps, the plate's speed at 842 and its force at 640).
   EXPECT_LT(nu, nf);
   EXPECT_STREQ(stopReasonName(StopReason::Rest), "rest");
+  // A rest wall that has not entered is not at rest: the kinetic test alone, met at step 1772, does not stop.
+  auto sim = plateOnACube(true, 0);
+  StopCondition stop;
+  stop.steps = 3000, stop.kineticPerGrain = 1e-9, stop.restWall = 7, stop.wallSpeed = 1e-4;
+  EXPECT_EQ(sim->run(stop), StopReason::Steps);
+  EXPECT_EQ(nk, 1772);
 }
 
 TEST(ContactLaw, VelocityDrivenWallMovesAtItsSpeed) {

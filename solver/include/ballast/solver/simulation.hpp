@@ -93,7 +93,7 @@ struct StopCondition {
   // The rest criterion: with any of these set, the stop needs every test that is set (the unbalanced
   // ratio's included) to hold at once.
   double kineticPerGrain = 0.0;  // > 0: the kinetic energy per alive grain (walls' included) below this, J
-  int restWall = -1;             // >= 0: this force-driven wall at rest too:
+  int restWall = -1;             // >= 0: this force-driven wall at rest too (never at rest before it enters):
   double wallSpeed = 0.0;        //   > 0: its speed below this, m/s
   double wallForce = 0.0;        //   > 0: its net force (grains, load, weight) below this fraction of its load
   std::int64_t minSteps = 0;  // the rest tests start after this many steps

@@ -52,6 +52,20 @@ struct WallBody {
   Vec3 velocity() const { return v * spec.wall.normal + vibrationSpeed * spec.vibrationDirection; }
 };
 
+// A force-driven wall's weight along its normal (0 without gravity), its whole load on the grains
+// (force(t) if it includes the weight, force(t) + weight if not) and the push added to its weight
+// (load - weight), from this step's applied force. The motion and the rest test share it.
+struct WallLoad {
+  double weight = 0.0, load = 0.0, push = 0.0;
+};
+inline WallLoad wallLoad(const WallBody& w, const Vec3& gravity) {
+  WallLoad l;
+  l.weight = w.spec.gravity ? w.spec.mass * gravity.dot(w.spec.wall.normal) : 0.0;
+  l.load = w.spec.forceIncludesWeight ? w.appliedForce : w.appliedForce + l.weight;
+  l.push = w.spec.forceIncludesWeight ? w.appliedForce - l.weight : w.appliedForce;
+  return l;
+}
+
 // Advances the moving walls by one step of `dt` from time `time` (velocity-driven: the prescribed
 // velocity at mid-step; force-driven: leapfrog with Cundall damping `damping` unless the wall has its
 // own), adding their work and the force-driven walls' kinetic energy to `energy`. A vibrating wall
