@@ -119,6 +119,12 @@ void readSummary(const std::string& path, OedometerRunData& run) {
   if (!preset.is_string() || preset.get<std::string>().empty())
     throw ballast::InputError(path, lineOfKey(text, "preset"), "\"preset\": expected a non-empty string");
   run.preset = preset.get<std::string>();
+  // Runs under the area shear model are a group of their own beside the preset's (docs/solver.md).
+  if (const auto m = j.find("shear_model"); m != j.end()) {
+    if (!m->is_string() || (m->get<std::string>() != "paper" && m->get<std::string>() != "area"))
+      throw ballast::InputError(path, lineOfKey(text, "shear_model"), "\"shear_model\": expected \"paper\" or \"area\"");
+    if (m->get<std::string>() == "area") run.preset += "+area shear";
+  }
   const auto& seed = field("seed");
   if (!seed.is_number_unsigned())
     throw ballast::InputError(path, lineOfKey(text, "seed"), "\"seed\": expected a non-negative integer");

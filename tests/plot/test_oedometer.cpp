@@ -111,6 +111,15 @@ TEST(OedometerFigures, BadInputNamesFileAndLine) {
   e = readError(base + "/b");
   EXPECT_EQ(e.line(), 4);
   EXPECT_NE(std::string(e.what()).find("not valid JSON"), std::string::npos) << e.what();
+  // A run under the area shear model is a group of its own; an unknown model names its line.
+  std::ofstream(base + "/b/summary.json") << "{\n  \"preset\": \"soft\",\n  \"seed\": 1,\n  \"shear_model\": \"area\"\n}\n";
+  EXPECT_EQ(readOedometerRun(base + "/b").preset, "soft+area shear");
+  std::ofstream(base + "/b/summary.json") << "{\n  \"preset\": \"soft\",\n  \"seed\": 1,\n  \"shear_model\": \"paper\"\n}\n";
+  EXPECT_EQ(readOedometerRun(base + "/b").preset, "soft");
+  std::ofstream(base + "/b/summary.json") << "{\n  \"preset\": \"soft\",\n  \"seed\": 1,\n  \"shear_model\": \"hertz\"\n}\n";
+  e = readError(base + "/b");
+  EXPECT_EQ(e.line(), 4);
+  EXPECT_NE(std::string(e.what()).find("\"shear_model\": expected \"paper\" or \"area\""), std::string::npos) << e.what();
   fs::remove(base + "/b/summary.json");
   EXPECT_EQ(readError(base + "/b").file(), base + "/b/summary.json");
 }
