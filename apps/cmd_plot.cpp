@@ -18,10 +18,11 @@ void addPlotCommand(CLI::App& app, int& exitCode) {
       "Draws the paper's Fig. 4 (load on the plate -F in MN against its settlement -u in mm) and Fig. 5\n"
       "(mean compressive stress sigma in Pa on a log axis against V/V0) of one or more `ballast oedometer` run\n"
       "folders, overlaid: one colour per preset (soft blue, medium orange, stiff green, others after; runs under\n"
-      "the area shear model a group of their own), shades of it per seed. Reads load_displacement.csv, stress_volume.csv and summary.json of each folder; writes\n"
-      "fig4_load_displacement.EXT and fig5_stress_volume.EXT into --out for each of --format (EXT png: 800x600\n"
-      "pixels; svg, pdf: vector, 800x600 units / points). A missing or malformed file exits with code 2 and a\n"
-      "message naming the file and line, before anything is written.");
+      "the area shear model a group of their own), shades of it per seed. Reads load_displacement.csv,\n"
+      "stress_volume.csv and summary.json of each folder; writes fig4_load_displacement.EXT and\n"
+      "fig5_stress_volume.EXT into --out for each of --format (EXT png: 800x600 pixels; svg, pdf: vector,\n"
+      "800x600 units / points). A missing or malformed file exits with code 2 and a message naming the file\n"
+      "and line, before anything is written.");
   struct Options {
     std::vector<std::string> runs;
     std::string out = ".";
