@@ -5,6 +5,7 @@ add_library(ballast_geom
   src/separation.cpp
   src/intersection.cpp
   src/intersection_dual.cpp
+  src/intersection_structure.cpp
   src/plane_fit.cpp
   src/plane_cut.cpp
   src/state_io.cpp

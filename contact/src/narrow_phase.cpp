@@ -10,6 +10,7 @@ NarrowOutcome collide(const geom::ConvexPolyhedron& a, const geom::Pose& pa, con
   auto separated = [&](NarrowOutcome o) {
     state.touching = false;
     state.age = 0;
+    state.structure.clear();
     return o;
   };
   if (state.witness.kind != Kind::None && geom::witnessSeparates(a, pa, b, pb, state.witness))
@@ -33,6 +34,7 @@ NarrowOutcome collide(const geom::ConvexPolyhedron& a, const geom::Pose& pa, con
   io.method = options.method;
   io.hint = hintInside ? &state.lastCentroid : nullptr;
   io.polyhedron = false;  // only volume, centroid and normal are needed here
+  io.structure = &state.structure;
   geom::intersect(a, pa, b, pb, ws.intersection, ws.intersect, io);
   const geom::Intersection& x = ws.intersection;
   if (!(x.volume > 0.0)) {

@@ -336,9 +336,9 @@ int clipByPlane(IntersectWorkspace& ws, const ConvexPolyhedron* fromA, int cur, 
   return nxt;
 }
 
-void intersectClip(const ConvexPolyhedron& a, const Pose& pa, const ConvexPolyhedron& b, const Pose& pb,
-                   bool polyhedron, Intersection& out, IntersectWorkspace& ws) {
-  const Pose rel = relativePose(pa, pb);
+// The clip of A by B's planes into the workspace; returns the buffer holding the result, or -1 when
+// nothing is left.
+int clipAll(const ConvexPolyhedron& a, const ConvexPolyhedron& b, IntersectWorkspace& ws) {
   ws.pos.assign(a.vertices.begin(), a.vertices.end());
   ws.dist.assign(a.vertices.size(), 0.0);
   ws.live.resize(a.vertices.size());
@@ -355,20 +355,13 @@ void intersectClip(const ConvexPolyhedron& a, const Pose& pa, const ConvexPolyhe
   const double eps = 1e-13 * scale;
 
   // Planes that leave A's centre farthest outside cut away the most: apply them first so the later
-  // planes meet a small polyhedron (and mostly miss it).
-  // A plane that leaves A's whole bounding sphere inside (key + radius <= eps) never cuts: the first
-  // test of the loop below would skip it, and what is left of A stays inside that sphere, so a later
-  // test could only find it cutting nothing. Such planes are dropped here on a cheaper key, A's centre
-  // in B's frame, with a margin far above the two keys' round-off; the survivors get the exact key.
+  // planes meet a small polyhedron (and mostly miss it). Planes that cannot reach A's bounding sphere
+  // (reachablePlanes) never cut and are left out.
   const int nb = static_cast<int>(b.planes.size());
-  ws.planesB.resize(nb);
   ws.key.resize(nb);
   ws.order.clear();
-  const Vec3 centerInB = rel.rotateInverse(center - rel.t);
-  const double keep = eps - scale - 1e-9 * scale;
   for (int j = 0; j < nb; ++j) {
-    if (b.planes[j].signedDistance(centerInB) <= keep) continue;
-    ws.planesB[j] = transformPlane(b.planes[j], rel);
+    if (!ws.reachB[j]) continue;
     const double k = ws.planesB[j].signedDistance(center);
     ws.key[j] = k;
     // Insertion by (key descending, index ascending): a strict total order, so the sequence is the one
@@ -390,10 +383,7 @@ void intersectClip(const ConvexPolyhedron& a, const Pose& pa, const ConvexPolyhe
   for (int j : ws.order) {
     if (ws.planesB[j].signedDistance(sc) + sr <= eps) continue;
     const int next = clipByPlane(ws, stillA ? &a : nullptr, cur, ws.planesB[j], j, eps);
-    if (next < 0) {
-      cur = -1;
-      break;
-    }
+    if (next < 0) return -1;
     if (next != cur) {
       stillA = false;
       cur = next;
@@ -405,10 +395,7 @@ void intersectClip(const ConvexPolyhedron& a, const Pose& pa, const ConvexPolyhe
       sr = std::sqrt(r2);
     }
   }
-  if (cur < 0) {
-    ws.faceStart[0].assign(1, 0);
-    cur = 0;
-  } else if (stillA) {
+  if (stillA) {
     // No plane of B cut A: A lies inside B.
     ws.faceStart[0].assign(a.faceStart.begin(), a.faceStart.end());
     ws.faceVerts[0].assign(a.faceVertices.begin(), a.faceVertices.end());
@@ -418,6 +405,34 @@ void intersectClip(const ConvexPolyhedron& a, const Pose& pa, const ConvexPolyhe
     std::iota(ws.faceOrigin[0].begin(), ws.faceOrigin[0].end(), 0);
     cur = 0;
   }
+  return cur;
+}
+
+// The clipping path. The result comes from the canonical form of the structure whenever the structure
+// is accepted (intersection_structure.cpp): the cached one of the last step if it still holds, else the
+// one the clip finds. Only a structure that is not simple, or not accepted, is finished from the clip's
+// own vertices.
+void intersectClip(const ConvexPolyhedron& a, const Pose& pa, const ConvexPolyhedron& b, const Pose& pb,
+                   bool polyhedron, IntersectionStructure* cache, Intersection& out, IntersectWorkspace& ws) {
+  const Pose rel = relativePose(pa, pb);
+  detail::reachablePlanes(a, b, rel, ws);
+  if (cache && !cache->empty() && detail::solveStructure(*cache, a, b, rel, ws)) {
+    detail::loadStructure(*cache, ws);
+    ++ws.structureReused;
+    detail::finishIntersection(ws, 0, a, pa, b, pb, polyhedron, out);
+    return;
+  }
+  int cur = clipAll(a, b, ws);
+  if (cur < 0) {
+    ws.faceStart[0].assign(1, 0);
+    cur = 0;
+  } else if (detail::captureStructure(ws, cur, ws.fresh) && detail::solveStructure(ws.fresh, a, b, rel, ws)) {
+    detail::loadStructure(ws.fresh, ws);
+    if (cache) *cache = ws.fresh;
+    detail::finishIntersection(ws, 0, a, pa, b, pb, polyhedron, out);
+    return;
+  }
+  if (cache) cache->clear();
   detail::finishIntersection(ws, cur, a, pa, b, pb, polyhedron, out);
 }
 
@@ -428,7 +443,7 @@ void intersect(const ConvexPolyhedron& a, const Pose& pa, const ConvexPolyhedron
   if (options.method == IntersectMethod::Dual)
     detail::intersectDual(a, pa, b, pb, out, ws, options);
   else
-    intersectClip(a, pa, b, pb, options.polyhedron, out, ws);
+    intersectClip(a, pa, b, pb, options.polyhedron, options.structure, out, ws);
 }
 
 Intersection intersect(const ConvexPolyhedron& a, const Pose& pa, const ConvexPolyhedron& b, const Pose& pb,

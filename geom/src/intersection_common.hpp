@@ -14,6 +14,23 @@ void finishIntersection(IntersectWorkspace& ws, int cur, const ConvexPolyhedron&
 // when the fit is undefined. `areaScale` sets what counts as a vanishing area vector.
 void chooseNormal(Intersection& out, const Vec3& areaA, double areaScale, const Vec3& centerA, const Vec3& centerB);
 
+// Fills ws.planesB (B's planes in A's frame, where reachable), ws.reachB and ws.reachA: the planes of
+// each grain that can reach the other's bounding sphere.
+void reachablePlanes(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Pose& rel, IntersectWorkspace& ws);
+
+// The clip's result (buffers `cur`) in canonical form; false when it is not simple (a vertex on other
+// than three planes) or does not fit the structure's fixed size.
+bool captureStructure(IntersectWorkspace& ws, int cur, IntersectionStructure& s);
+
+// Solves the vertices of `s` at this pose into ws.canonPos (and their planes into ws.vertexLabels);
+// true when the structure is accepted: every vertex well conditioned and clear of every other plane.
+// Needs reachablePlanes for the same pose.
+bool solveStructure(const IntersectionStructure& s, const ConvexPolyhedron& a, const ConvexPolyhedron& b,
+                    const Pose& rel, IntersectWorkspace& ws);
+
+// Puts the accepted structure and its solved vertices into buffers 0 for finishIntersection.
+void loadStructure(const IntersectionStructure& s, IntersectWorkspace& ws);
+
 void intersectDual(const ConvexPolyhedron& a, const Pose& pa, const ConvexPolyhedron& b, const Pose& pb,
                    Intersection& out, IntersectWorkspace& ws, const IntersectOptions& options);
 

@@ -335,6 +335,108 @@ TEST(Intersection, ClipAllocatesNothingOnceWarm) {
   EXPECT_EQ(allocated, 0);
 }
 
+namespace {
+
+// Every field the contact law reads, compared bit for bit.
+bool sameBits(const Intersection& x, const Intersection& y) {
+  return x.volume == y.volume && x.centroid == y.centroid && x.normal == y.normal &&
+         x.normalSource == y.normalSource && x.capDepth == y.capDepth && x.projectedArea == y.projectedArea &&
+         x.boundary.size() == y.boundary.size() && x.faceSource == y.faceSource && x.faceOrigin == y.faceOrigin &&
+         x.vertices == y.vertices && x.faceVertices == y.faceVertices;
+}
+
+}  // namespace
+
+TEST(IntersectionStructure, TheLastStepsStructureGivesTheSameBitsAsAFreshClip) {
+  // Pairs pressed together and moved a little each step, as in a packing under load: the structure of
+  // one step is offered to the next. Whether it is taken or the pair is clipped afresh, the answer must
+  // be the same bits as with no structure at all.
+  std::mt19937_64 rng(77);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  IntersectWorkspace carried, fresh;
+  Intersection withCache, without;
+  int steps = 0, touching = 0, changed = 0;
+  for (int pair = 0; pair < 300; ++pair) {
+    const ConvexPolyhedron a = test::randomGrain(rng), b = test::randomGrain(rng);
+    const Pose pa{test::randomRotation(rng), Vec3(u(rng), u(rng), u(rng))};
+    const Vec3 dir = Vec3(u(rng), u(rng), u(rng)).normalized();
+    Pose pb{test::randomRotation(rng), pa.t + dir * (0.024 + 0.006 * u(rng))};
+    // Steps large enough that structures change now and then (vertices cross faces).
+    const Vec3 drift = 2e-5 * Vec3(u(rng), u(rng), u(rng)) - 3e-5 * dir;
+    const Vec3 spin = 2e-3 * Vec3(u(rng), u(rng), u(rng));
+    IntersectionStructure s;
+    for (int k = 0; k < 40; ++k, ++steps) {
+      pb.t += drift;
+      pb.q = (Quat(Eigen::AngleAxisd(spin.norm(), spin.normalized())) * pb.q).normalized();
+      const IntersectionStructure before = s;
+      IntersectOptions cached;
+      cached.structure = &s;
+      intersect(a, pa, b, pb, withCache, carried, cached);
+      intersect(a, pa, b, pb, without, fresh);
+      ASSERT_TRUE(sameBits(withCache, without)) << "pair " << pair << " step " << k;
+      if (without.volume > 0.0) ++touching;
+      if (!before.empty() && !s.empty() &&
+          (before.faceCount != s.faceCount || !std::equal(before.faceLabel, before.faceLabel + s.faceCount, s.faceLabel)))
+        ++changed;
+    }
+  }
+  // Most touching steps are answered from the structure, and some structures did change on the way.
+  EXPECT_GT(touching, 5000);
+  EXPECT_GT(carried.structureReused, touching * 8 / 10);
+  EXPECT_GT(changed, 100);
+  std::printf("%d steps, %d touching, %ld answered from the last structure, %d structure changes\n", steps, touching,
+              carried.structureReused, changed);
+}
+
+TEST(IntersectionStructure, AStructureThatNoLongerHoldsIsNotUsed) {
+  // The structure of a deep overlap offered for a shallow one (other faces cut): refused, and the
+  // answer is the fresh clip's.
+  std::mt19937_64 rng(8);
+  const ConvexPolyhedron a = test::randomGrain(rng), b = test::randomGrain(rng);
+  const Pose pa{};
+  const Pose deep{test::randomRotation(rng), Vec3(0.015, 0.0, 0.0)};
+  const Pose shallow{deep.q, Vec3(0.028, 0.0, 0.0)};
+  IntersectWorkspace ws;
+  IntersectionStructure s;
+  IntersectOptions cached;
+  cached.structure = &s;
+  Intersection first, second;
+  intersect(a, pa, b, deep, first, ws, cached);
+  ASSERT_FALSE(s.empty());
+  ASSERT_GT(first.volume, 0.0);
+  intersect(a, pa, b, shallow, second, ws, cached);
+  EXPECT_EQ(ws.structureReused, 0);
+  const Intersection ref = intersect(a, pa, b, shallow);
+  EXPECT_TRUE(sameBits(second, ref));
+  EXPECT_GT(ref.volume, 0.0);
+  EXPECT_LT(ref.volume, first.volume);
+  // Apart: nothing is kept.
+  intersect(a, pa, b, Pose{deep.q, Vec3(0.2, 0.0, 0.0)}, second, ws, cached);
+  EXPECT_EQ(second.volume, 0.0);
+  EXPECT_TRUE(s.empty());
+}
+
+TEST(IntersectionStructure, DegenerateContactsAreClippedEveryTime) {
+  // Side faces coplanar (B shifted along x and z only): every vertex of the overlap lies on a fourth
+  // plane, so no structure is accepted, nothing is kept, and the volume is still exact.
+  const ConvexPolyhedron c = test::unitCube();
+  IntersectWorkspace ws;
+  IntersectionStructure s;
+  IntersectOptions cached;
+  cached.structure = &s;
+  Intersection in;
+  for (int k = 0; k < 3; ++k) {
+    intersect(c, Pose{}, c, Pose{Quat::Identity(), Vec3(0.3, 0.0, 0.9)}, in, ws, cached);
+    EXPECT_NEAR(in.volume, 0.7 * 1.0 * 0.1, 1e-15);
+    EXPECT_TRUE(s.empty());
+  }
+  EXPECT_EQ(ws.structureReused, 0);
+  // Shifted along y too, the overlap is a simple box: kept, and used at the next call.
+  for (int k = 0; k < 2; ++k) intersect(c, Pose{}, c, Pose{Quat::Identity(), Vec3(0.3, 0.2, 0.9)}, in, ws, cached);
+  EXPECT_NEAR(in.volume, 0.7 * 0.8 * 0.1, 1e-15);
+  EXPECT_EQ(ws.structureReused, 1);
+}
+
 TEST(PlaneFit, SegmentsWeightedByLength) {
   // A long segment at z=0 and a short one at z=1, both along x, plus a cross piece: the plane is pulled
   // towards the long one in proportion to length.

@@ -3,7 +3,8 @@
 //   2. for a pair that did not touch last step, the full separation test (faces of A, faces of B, edge
 //      pairs), caching the plane found; a pair that touched goes straight to 3, since it almost always
 //      still touches and the intersection answers exactly either way (and costs half the search);
-//   3. the intersection: volume, centroid and the boundary-fit normal; a pair that has just come apart
+//   3. the intersection: volume, centroid and the boundary-fit normal, from the last step's structure
+//      when it still holds (IntersectionStructure), else clipped afresh; a pair that has just come apart
 //      then gets its separating plane for the next steps. The last centroid, when still strictly inside
 //      both grains, is the dual method's interior point.
 #pragma once
@@ -42,6 +43,9 @@ struct PairState {
   bool touching = false;
   int age = 0;
   int shearSlot = -1;
+  // The last step's intersection structure, offered to this step's (a cache: the result is the same
+  // bits without it, so it is not saved in checkpoints).
+  geom::IntersectionStructure structure;
 };
 
 // How the narrow phase decided (for statistics and tests).

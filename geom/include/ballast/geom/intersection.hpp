@@ -66,6 +66,24 @@ struct Intersection {
   }
 };
 
+// A pair's intersection as planes: its faces, each a plane of A or of B, and each vertex as the face
+// cycles it lies on (three planes). The clipping path finds it; given it again at the next step, the
+// vertices are re-solved from their planes and, when every vertex still clears every other plane by a
+// margin, the clipping is skipped. Either way the result is computed from this canonical form, so it
+// is the same bits whether the structure came from the cache or from a fresh clip: a cache, not state.
+// Fixed size, so pairs can keep one without allocating.
+struct IntersectionStructure {
+  static constexpr int kMaxVertices = 48, kMaxFaces = 24, kMaxEntries = 144, kMaxPlanes = 128;
+  std::uint8_t vertexCount = 0;  // 0: nothing cached
+  std::uint8_t faceCount = 0;
+  std::uint8_t faceLabel[kMaxFaces];     // face f of A: f; face g of B: kMaxPlanes + g; ascending
+  std::uint8_t faceStart[kMaxFaces + 1];
+  std::uint8_t faceVertex[kMaxEntries];  // counter-clockwise from outside, smallest vertex id first
+
+  bool empty() const { return vertexCount == 0; }
+  void clear() { vertexCount = faceCount = 0; }
+};
+
 struct IntersectOptions {
   IntersectMethod method = IntersectMethod::Clip;
   // Interior-point hint for the dual method (world coordinates), e.g. the last step's centroid; used
@@ -74,6 +92,9 @@ struct IntersectOptions {
   // Fill Intersection::vertices/faces*. The contact pipeline needs only volume, centroid, normal and
   // boundary segments and turns this off.
   bool polyhedron = true;
+  // Clip method: the structure of this pair's last intersection, tried first, and replaced by this
+  // call's (cleared when there is none to keep). nullptr: always clip.
+  IntersectionStructure* structure = nullptr;
 };
 
 // Scratch buffers reused between calls so the clipping path allocates nothing once warm.
@@ -97,7 +118,18 @@ struct IntersectWorkspace {
   std::vector<int> visit;          // faces of A met by the first cut
   std::vector<unsigned> stamp;     // per face of A: pass that visited it
   unsigned pass = 0;
-  std::vector<Plane> planesB;      // B's planes in A's frame
+  std::vector<Plane> planesB;      // B's planes in A's frame (those that can reach A)
+  std::vector<unsigned char> reachB;  // per plane of B: whether it can reach A's bounding sphere
+  std::vector<unsigned char> reachA;  // per plane of A: whether it can reach B's bounding sphere
+  // Canonical form: vertex positions, the planes of each vertex, and the structure of this call.
+  std::vector<Vec3> canonPos;
+  std::vector<std::uint8_t> vertexLabels;  // three per vertex, ascending
+  std::vector<unsigned> vertexKey;
+  std::vector<int> vertexOrder;
+  std::vector<Plane> nearPlanes;   // planes near the vertices, to test them against
+  std::vector<int> nearLabels;
+  IntersectionStructure fresh;
+  long structureReused = 0;  // calls answered from IntersectOptions::structure (statistics and tests)
 };
 
 // Intersection into `out`, reusing the buffers of `out` and `ws`.
