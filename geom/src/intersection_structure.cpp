@@ -25,28 +25,28 @@ using S = IntersectionStructure;
 
 bool isB(int label) { return label >= S::kMaxPlanes; }
 
-// Vertices common to faces f and g of p (ascending ids), at most `cap` of them.
-int commonVertices(const ConvexPolyhedron& p, int f, int g, int* out, int cap) {
-  int n = 0;
-  for (int v : p.face(f)) {
-    bool has = false;
-    for (int k = p.vertexFaceStart[v]; k < p.vertexFaceStart[v + 1]; ++k) has |= p.vertexFaces[k] == g;
-    if (!has) continue;
-    if (n == cap) return cap + 1;
-    out[n++] = v;
-  }
-  std::sort(out, out + n);
-  return n;
+// The edge between faces f and g of p as its two vertices, ascending; false when they do not meet.
+bool edgeOf(const ConvexPolyhedron& p, int f, int g, int* out) {
+  const int s = p.faceStart[f], e = p.faceStart[f + 1];
+  for (int k = s; k < e; ++k)
+    if (p.faceNeighbour[k] == g) {
+      const int u = p.faceVertices[k], w = p.faceVertices[k + 1 < e ? k + 1 : s];
+      out[0] = std::min(u, w), out[1] = std::max(u, w);
+      return true;
+    }
+  return false;
 }
 
-// The vertex of p on faces f, g and h, or -1.
+// The vertex of p on faces f, g and h (a vertex of exactly those three), or -1: in f's cycle, the vertex
+// between the edges across which lie g and h.
 int vertexOf(const ConvexPolyhedron& p, int f, int g, int h) {
-  int two[3];
-  const int n = commonVertices(p, f, g, two, 2);
-  for (int i = 0; i < n && n <= 2; ++i) {
-    const int v = two[i];
-    for (int k = p.vertexFaceStart[v]; k < p.vertexFaceStart[v + 1]; ++k)
-      if (p.vertexFaces[k] == h) return v;
+  const int s = p.faceStart[f], e = p.faceStart[f + 1];
+  for (int k = s; k < e; ++k) {
+    const int before = p.faceNeighbour[k > s ? k - 1 : e - 1], after = p.faceNeighbour[k];
+    if ((before == g && after == h) || (before == h && after == g)) {
+      const int v = p.faceVertices[k];
+      return p.vertexFaceStart[v + 1] - p.vertexFaceStart[v] == 3 ? v : -1;
+    }
   }
   return -1;
 }
@@ -190,10 +190,10 @@ bool solveStructure(const IntersectionStructure& s, const ConvexPolyhedron& a, c
       if (u < 0) return false;
       x = a.vertices[u];
     } else if (nA == 2) {
-      if (commonVertices(a, l[0], l[1], e, 2) != 2) return false;
+      if (!edgeOf(a, l[0], l[1], e)) return false;
       if (!edgeCut(a.vertices[e[0]], a.vertices[e[1]], ws.planesB[l[2] - S::kMaxPlanes], x)) return false;
     } else if (nA == 1) {
-      if (commonVertices(b, l[1] - S::kMaxPlanes, l[2] - S::kMaxPlanes, e, 2) != 2) return false;
+      if (!edgeOf(b, l[1] - S::kMaxPlanes, l[2] - S::kMaxPlanes, e)) return false;
       if (!edgeCut(rel.apply(b.vertices[e[0]]), rel.apply(b.vertices[e[1]]), a.planes[l[0]], x)) return false;
     } else {
       const int u = vertexOf(b, l[0] - S::kMaxPlanes, l[1] - S::kMaxPlanes, l[2] - S::kMaxPlanes);

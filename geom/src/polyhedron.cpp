@@ -48,6 +48,24 @@ void buildEdges(ConvexPolyhedron& p) {
 
 }  // namespace
 
+std::vector<int> faceNeighbours(const ConvexPolyhedron& p) {
+  std::map<std::pair<int, int>, int> directed;  // (v0, v1) -> the face it runs counter-clockwise around
+  for (int f = 0; f < p.faceCount(); ++f) {
+    auto fv = p.face(f);
+    for (size_t i = 0; i < fv.size(); ++i) directed[{fv[i], fv[(i + 1) % fv.size()]}] = f;
+  }
+  std::vector<int> across(p.faceVertices.size());
+  for (int f = 0; f < p.faceCount(); ++f) {
+    auto fv = p.face(f);
+    for (size_t i = 0; i < fv.size(); ++i) {
+      const auto it = directed.find({fv[(i + 1) % fv.size()], fv[i]});
+      if (it == directed.end()) throw GeomError("polyhedron is not closed: an edge has only one face");
+      across[p.faceStart[f] + i] = it->second;
+    }
+  }
+  return across;
+}
+
 ConvexPolyhedron fromFaces(std::vector<Vec3> vertices, const std::vector<std::vector<int>>& faces,
                            std::vector<std::uint8_t> faceTags) {
   if (!faceTags.empty() && faceTags.size() != faces.size()) throw GeomError("face tags do not match the faces in number");
@@ -70,6 +88,7 @@ ConvexPolyhedron fromFaces(std::vector<Vec3> vertices, const std::vector<std::ve
     p.planes.push_back({n, d / static_cast<double>(f.size())});
   }
   buildEdges(p);
+  p.faceNeighbour = faceNeighbours(p);
   p.vertexFaceStart.assign(p.vertices.size() + 1, 0);
   for (int v : p.faceVertices) ++p.vertexFaceStart[v + 1];
   for (size_t v = 0; v < p.vertices.size(); ++v) p.vertexFaceStart[v + 1] += p.vertexFaceStart[v];

@@ -103,6 +103,12 @@ ConvexPolyhedron restorePolyhedron(ByteReader& r) {
   if (!p.faceTags.empty() && p.faceTags.size() != p.planes.size()) r.fail("shape", "face tags do not match the faces in number");
   for (std::uint8_t t : p.faceTags)
     if (t > kCrackFace) r.fail("shape", "face tag " + std::to_string(t) + " unknown");
+  // Derived, not stored: it follows from the faces.
+  try {
+    p.faceNeighbour = faceNeighbours(p);
+  } catch (const GeomError& e) {
+    r.fail("shape", e.what());
+  }
   return p;
 }
 

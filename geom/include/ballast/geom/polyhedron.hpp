@@ -30,6 +30,7 @@ struct ConvexPolyhedron {
   std::vector<Edge> edges;
   std::vector<int> vertexFaceStart;  // vertexCount()+1 offsets into vertexFaces
   std::vector<int> vertexFaces;      // faces around each vertex, ascending
+  std::vector<int> faceNeighbour;    // per faceVertices entry: the face across the edge that starts there
   Vec3 center = Vec3::Zero();        // mean of the vertices: a point well inside
   double radius = 0.0;               // largest distance of a vertex from `center`
   // One tag per face (kOriginalFace, kCrackFace), or empty: all original. No kernel computation reads
@@ -63,6 +64,10 @@ inline ConvexPolyhedron makeBox(const Vec3& size) { return makeBox(-0.5 * size, 
 // face or empty, becomes the result's faceTags; throws GeomError when its count differs.
 ConvexPolyhedron fromFaces(std::vector<Vec3> vertices, const std::vector<std::vector<int>>& faces,
                            std::vector<std::uint8_t> faceTags = {});
+
+// The face across the edge that starts at each faceVertices entry (what fromFaces puts into
+// faceNeighbour); throws GeomError when an edge has no face across.
+std::vector<int> faceNeighbours(const ConvexPolyhedron& p);
 
 // The same polyhedron with every vertex mapped through `pose` (topology and face tags unchanged).
 ConvexPolyhedron transformed(const ConvexPolyhedron& p, const Pose& pose);
