@@ -4,13 +4,13 @@ namespace ballast::contact {
 
 NarrowOutcome collide(const geom::ConvexPolyhedron& a, const geom::Pose& pa, const geom::ConvexPolyhedron& b,
                       const geom::Pose& pb, PairState& state, NarrowPhaseWorkspace& ws, ContactGeometry& out,
-                      const NarrowOptions& options) {
+                      const NarrowOptions& options, geom::IntersectionStructure* structure) {
   using Kind = geom::SeparationWitness::Kind;
   const bool wasTouching = state.touching;
   auto separated = [&](NarrowOutcome o) {
     state.touching = false;
     state.age = 0;
-    state.structure.clear();
+    if (structure) structure->clear();
     return o;
   };
   if (state.witness.kind != Kind::None && geom::witnessSeparates(a, pa, b, pb, state.witness))
@@ -34,7 +34,7 @@ NarrowOutcome collide(const geom::ConvexPolyhedron& a, const geom::Pose& pa, con
   io.method = options.method;
   io.hint = hintInside ? &state.lastCentroid : nullptr;
   io.polyhedron = false;  // only volume, centroid and normal are needed here
-  io.structure = &state.structure;
+  io.structure = structure;
   geom::intersect(a, pa, b, pb, ws.intersection, ws.intersect, io);
   const geom::Intersection& x = ws.intersection;
   if (!(x.volume > 0.0)) {

@@ -73,8 +73,9 @@ void ContactPipeline::syncPairs() {
   // Both lists are sorted: keep the states of surviving pairs, start new ones, report dropped contacts.
   nextPairs_.clear();
   size_t i = 0;
-  auto drop = [&](const Pair& p) {
+  auto drop = [&](Pair& p) {
     if (p.state.touching) ended_.push_back({p.key.a, p.key.b, false, p.state.shearSlot});
+    releaseStructure(p.state);
   };
   for (const BodyPair& key : broad_.pairs()) {
     while (i < pairs_.size() && pairs_[i].key < key) drop(pairs_[i++]);
@@ -113,9 +114,10 @@ void ContactPipeline::update(std::span<const geom::Pose> poses) {
         s = {};
       }
     }
-    std::erase_if(pairs_, [&](const Pair& p) {
+    std::erase_if(pairs_, [&](Pair& p) {
       const bool gone = removedFlag_[p.key.a] || removedFlag_[p.key.b];
       if (gone && p.state.touching) ended_.push_back({p.key.a, p.key.b, false, p.state.shearSlot});
+      if (gone) releaseStructure(p.state);
       return gone;
     });
     for (int id : removed_) removedFlag_[id] = 0;
@@ -148,8 +150,9 @@ void ContactPipeline::update(std::span<const geom::Pose> poses) {
     for (int i = begin; i < end; ++i) {
       Pair& p = pairs_[i];
       const bool wasTouching = p.state.touching;
+      geom::IntersectionStructure* s = p.state.structureSlot >= 0 ? &structures_[p.state.structureSlot] : nullptr;
       const NarrowOutcome o = collide(shapes_[bodies_[p.key.a].shape], poses[p.key.a], shapes_[bodies_[p.key.b].shape],
-                                      poses[p.key.b], p.state, ws, results_[i], options_.narrow);
+                                      poses[p.key.b], p.state, ws, results_[i], options_.narrow, s);
       outcomes_[i] = static_cast<std::uint8_t>(static_cast<unsigned>(o) | (wasTouching ? kWasTouching : 0u));
     }
   };
@@ -164,7 +167,17 @@ void ContactPipeline::update(std::span<const geom::Pose> poses) {
     const auto outcome = static_cast<NarrowOutcome>(o & ~kWasTouching);
     ++outcomeCount[static_cast<int>(outcome)];
     if (outcome == NarrowOutcome::Touching) {
-      const Pair& p = pairs_[i];
+      Pair& p = pairs_[i];
+      if (p.state.structureSlot < 0) {  // kept from the next step on
+        if (freeStructures_.empty()) {
+          p.state.structureSlot = static_cast<int>(structures_.size());
+          structures_.emplace_back();
+        } else {
+          p.state.structureSlot = freeStructures_.back();
+          freeStructures_.pop_back();
+        }
+        structures_[p.state.structureSlot].clear();
+      }
       ContactGeometry& g = results_[i];
       g.a = p.key.a;
       g.b = p.key.b;
@@ -175,6 +188,7 @@ void ContactPipeline::update(std::span<const geom::Pose> poses) {
       Pair& p = pairs_[i];
       ended_.push_back({p.key.a, p.key.b, false, p.state.shearSlot});
       p.state.shearSlot = -1;
+      releaseStructure(p.state);
     }
   }
   stats_.cachedWitness = outcomeCount[static_cast<int>(NarrowOutcome::CachedWitness)];

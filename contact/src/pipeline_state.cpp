@@ -66,7 +66,9 @@ void ContactPipeline::restoreState(ByteReader& r) {
   for (int id : removed_)
     if (id < 0 || id >= nb || present[id]) r.fail("pipeline removed bodies", "not a removed body");
   const auto npairs = r.getCount("pipeline pairs", 46);
-  pairs_.resize(npairs);
+  pairs_.assign(npairs, Pair{});
+  structures_.clear();  // a cache, not saved: pairs start without a structure
+  freeStructures_.clear();
   for (size_t i = 0; i < pairs_.size(); ++i) {
     Pair& q = pairs_[i];
     q.key.a = r.get<int>("pair"), q.key.b = r.get<int>("pair");

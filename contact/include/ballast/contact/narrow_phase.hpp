@@ -43,9 +43,9 @@ struct PairState {
   bool touching = false;
   int age = 0;
   int shearSlot = -1;
-  // The last step's intersection structure, offered to this step's (a cache: the result is the same
-  // bits without it, so it is not saved in checkpoints).
-  geom::IntersectionStructure structure;
+  // Where the pipeline keeps this pair's last intersection structure while it touches (-1: none). A
+  // cache: the result is the same bits without it, so it is not saved in checkpoints.
+  int structureSlot = -1;
 };
 
 // How the narrow phase decided (for statistics and tests).
@@ -68,8 +68,10 @@ struct NarrowOptions {
 
 // Runs the steps above and updates `state`. When the outcome is Touching, `out` holds volume, point,
 // normal, normalSource, isNew, age and shearSlot (a and b are left to the caller).
+// `structure`, when given, is the pair's last intersection structure: offered to the clip and replaced
+// by this step's (cleared when the pair does not touch).
 NarrowOutcome collide(const geom::ConvexPolyhedron& a, const geom::Pose& pa, const geom::ConvexPolyhedron& b,
                       const geom::Pose& pb, PairState& state, NarrowPhaseWorkspace& ws, ContactGeometry& out,
-                      const NarrowOptions& options = {});
+                      const NarrowOptions& options = {}, geom::IntersectionStructure* structure = nullptr);
 
 }  // namespace ballast::contact

@@ -132,6 +132,15 @@ class ContactPipeline {
   std::vector<Wall> walls_;
   std::vector<WallState> wallStates_;  // id * walls + wall
   std::vector<Pair> pairs_, nextPairs_;  // aligned with broad_.pairs()
+  // Intersection structures of the touching pairs (PairState::structureSlot), and the free slots. A
+  // pair gets a slot in the serial pass of the step it starts touching, and gives it back when it
+  // stops or leaves the broad phase: only contacts carry one.
+  std::vector<geom::IntersectionStructure> structures_;
+  std::vector<int> freeStructures_;
+  void releaseStructure(PairState& s) {
+    if (s.structureSlot >= 0) freeStructures_.push_back(s.structureSlot);
+    s.structureSlot = -1;
+  }
   std::uint64_t pairsVersion_ = ~std::uint64_t{0};
   std::vector<ContactGeometry> contacts_, wallContacts_;
   std::vector<int> contactPair_, wallContactState_;

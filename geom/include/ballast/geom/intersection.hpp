@@ -73,7 +73,8 @@ struct Intersection {
 // is the same bits whether the structure came from the cache or from a fresh clip: a cache, not state.
 // Fixed size, so pairs can keep one without allocating.
 struct IntersectionStructure {
-  static constexpr int kMaxVertices = 48, kMaxFaces = 24, kMaxEntries = 144, kMaxPlanes = 128;
+  // Larger intersections are clipped every time (soft oedometer at its peak: 7 vertices, 21 entries).
+  static constexpr int kMaxVertices = 32, kMaxFaces = 20, kMaxEntries = 96, kMaxPlanes = 128;
   std::uint8_t vertexCount = 0;  // 0: nothing cached
   std::uint8_t faceCount = 0;
   std::uint8_t faceLabel[kMaxFaces];     // face f of A: f; face g of B: kMaxPlanes + g; ascending
