@@ -94,6 +94,23 @@ void ContactPipeline::setWorkers(WorkerPool* pool) {
   wallHits_.resize(n);
 }
 
+// Chunks go to whichever worker is free, so a worker can meet a pair larger than any it met before
+// while another has long had room for it. Worker 0 gathers the largest capacities, then hands them on.
+void ContactPipeline::shareCapacity() {
+  const size_t n = narrowWs_.size();
+  if (n < 2) return;
+  for (size_t w = 1; w < n; ++w) {
+    geom::reserveLike(narrowWs_[0].intersect, narrowWs_[w].intersect);
+    geom::reserveLike(narrowWs_[0].intersection, narrowWs_[w].intersection);
+    reserveLike(wallWs_[0], wallWs_[w]);
+  }
+  for (size_t w = 1; w < n; ++w) {
+    geom::reserveLike(narrowWs_[w].intersect, narrowWs_[0].intersect);
+    geom::reserveLike(narrowWs_[w].intersection, narrowWs_[0].intersection);
+    reserveLike(wallWs_[w], wallWs_[0]);
+  }
+}
+
 void ContactPipeline::update(std::span<const geom::Pose> poses) {
   using Clock = std::chrono::steady_clock;
   stats_ = {};
@@ -230,6 +247,7 @@ void ContactPipeline::update(std::span<const geom::Pose> poses) {
   if (wallHits_.size() > 1)
     for (auto& list : wallHits_)
       if (list.capacity() < wallMerged_.size()) list.reserve(wallMerged_.size() + wallMerged_.size() / 4);
+  shareCapacity();
   std::sort(wallMerged_.begin(), wallMerged_.end(), [](const WallHit& x, const WallHit& y) { return x.index < y.index; });
   for (const WallHit& hit : wallMerged_) {
     const int w = static_cast<int>(hit.index / nids), k = static_cast<int>(hit.index % nids);

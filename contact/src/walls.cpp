@@ -280,6 +280,17 @@ WallOverlap cylinderOverlap(const geom::ConvexPolyhedron& shape, const geom::Pos
   return o;
 }
 
+void reserveLike(WallWorkspace& ws, const WallWorkspace& like) {
+  auto grow = [](auto& v, const auto& l) {
+    if (v.capacity() < l.capacity()) v.reserve(l.capacity());
+  };
+  grow(ws.world, like.world);
+  grow(ws.h, like.h);
+  grow(ws.outside, like.outside);
+  grow(ws.face, like.face);
+  grow(ws.touched, like.touched);
+}
+
 WallOverlap wallOverlap(const geom::ConvexPolyhedron& shape, const geom::Pose& pose, const Wall& wall,
                         WallWorkspace& ws) {
   return wall.kind == WallKind::Plane ? planeOverlap(shape, pose, wall, ws) : cylinderOverlap(shape, pose, wall, ws);

@@ -446,6 +446,57 @@ void intersect(const ConvexPolyhedron& a, const Pose& pa, const ConvexPolyhedron
     intersectClip(a, pa, b, pb, options.polyhedron, options.structure, out, ws);
 }
 
+namespace {
+template <class T>
+void grow(std::vector<T>& v, const std::vector<T>& like) {
+  if (v.capacity() < like.capacity()) v.reserve(like.capacity());
+}
+}  // namespace
+
+void reserveLike(IntersectWorkspace& ws, const IntersectWorkspace& like) {
+  grow(ws.pos, like.pos);
+  grow(ws.dist, like.dist);
+  for (int s = 0; s < 2; ++s) {
+    grow(ws.faceStart[s], like.faceStart[s]);
+    grow(ws.faceVerts[s], like.faceVerts[s]);
+    grow(ws.faceOrigin[s], like.faceOrigin[s]);
+    grow(ws.faceSource[s], like.faceSource[s]);
+    grow(ws.edgeNeighbour[s], like.edgeNeighbour[s]);
+  }
+  grow(ws.live, like.live);
+  grow(ws.remap, like.remap);
+  grow(ws.cutKey, like.cutKey);
+  grow(ws.cutId, like.cutId);
+  grow(ws.cutStamp, like.cutStamp);
+  grow(ws.capFrom, like.capFrom);
+  grow(ws.capTo, like.capTo);
+  grow(ws.capSlot, like.capSlot);
+  grow(ws.capNeighbour, like.capNeighbour);
+  grow(ws.order, like.order);
+  grow(ws.key, like.key);
+  grow(ws.newId, like.newId);
+  grow(ws.visit, like.visit);
+  grow(ws.stamp, like.stamp);
+  grow(ws.planesB, like.planesB);
+  grow(ws.reachB, like.reachB);
+  grow(ws.reachA, like.reachA);
+  grow(ws.canonPos, like.canonPos);
+  grow(ws.vertexLabels, like.vertexLabels);
+  grow(ws.vertexKey, like.vertexKey);
+  grow(ws.vertexOrder, like.vertexOrder);
+  grow(ws.nearPlanes, like.nearPlanes);
+  grow(ws.nearLabels, like.nearLabels);
+}
+
+void reserveLike(Intersection& out, const Intersection& like) {
+  grow(out.vertices, like.vertices);
+  grow(out.faceStart, like.faceStart);
+  grow(out.faceVertices, like.faceVertices);
+  grow(out.faceSource, like.faceSource);
+  grow(out.faceOrigin, like.faceOrigin);
+  grow(out.boundary, like.boundary);
+}
+
 Intersection intersect(const ConvexPolyhedron& a, const Pose& pa, const ConvexPolyhedron& b, const Pose& pb,
                        const IntersectOptions& options) {
   Intersection out;

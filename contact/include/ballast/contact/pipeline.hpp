@@ -118,6 +118,7 @@ class ContactPipeline {
   };
   using WallState = WallContactState;
   void syncPairs();
+  void shareCapacity();  // every worker's scratch gets the largest capacity any worker has
   void refit(int id, const geom::Pose& pose);
 
   std::span<const geom::ConvexPolyhedron> shapes_;

@@ -56,6 +56,9 @@ struct WallWorkspace {
   std::vector<int> touched;     // cylinder: faces with an edge that has an end outside
 };
 
+// Gives every buffer of `ws` at least the capacity of the same buffer in `like` (why: geom::reserveLike).
+void reserveLike(WallWorkspace& ws, const WallWorkspace& like);
+
 // Exact: every face of the grain is clipped to the far side of the plane and the pieces are summed as
 // tetrahedra with their apex on the plane (the cap contributes nothing then). The projected area is
 // the cap's, minus the pieces' area vectors along the normal.

@@ -133,6 +133,13 @@ struct IntersectWorkspace {
   long structureReused = 0;  // calls answered from IntersectOptions::structure (statistics and tests)
 };
 
+// Gives every buffer of `ws` (and of `out`) at least the capacity of the same buffer in `like`. Workers
+// that take pairs from a shared queue meet different pairs on each run; sharing the largest capacity
+// after a parallel region means a warm step allocates only when some pair needs more than any worker
+// has needed before, as on one thread. A field added to these structs belongs here too.
+void reserveLike(IntersectWorkspace& ws, const IntersectWorkspace& like);
+void reserveLike(Intersection& out, const Intersection& like);
+
 // Intersection into `out`, reusing the buffers of `out` and `ws`.
 void intersect(const ConvexPolyhedron& a, const Pose& pa, const ConvexPolyhedron& b, const Pose& pb,
                Intersection& out, IntersectWorkspace& ws, const IntersectOptions& options = {});
