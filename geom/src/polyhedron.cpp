@@ -1,14 +1,14 @@
 #include "ballast/geom/polyhedron.hpp"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Surface_mesh.h>
 #include <CGAL/convex_hull_3.h>
 
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <map>
+#include <tuple>
 #include <numeric>
 
 namespace ballast::geom {
@@ -16,7 +16,6 @@ namespace {
 
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = K::Point_3;
-using Mesh = CGAL::Surface_mesh<Point>;
 
 // Newell's normal of a polygon: robust for near-degenerate polygons, its length is twice the area.
 Vec3 newellNormal(const std::vector<Vec3>& v, std::span<const int> f) {
@@ -31,40 +30,68 @@ Vec3 newellNormal(const std::vector<Vec3>& v, std::span<const int> f) {
   return n;
 }
 
-void buildEdges(ConvexPolyhedron& p) {
-  std::map<std::pair<int, int>, int> directed;  // (v0, v1) -> face
+// Every directed edge of the faces (v0 -> v1 counter-clockwise around face f), sorted by (v0, v1). Of
+// an edge listed twice (not a closed surface) the later face is kept. A sorted list rather than a map:
+// one allocation per polyhedron instead of one per edge, which is most of loading a big YADE file.
+struct Directed {
+  int v0, v1, f;
+};
+
+std::vector<Directed> directedEdges(const ConvexPolyhedron& p) {
+  std::vector<Directed> d;
+  d.reserve(p.faceVertices.size());
   for (int f = 0; f < p.faceCount(); ++f) {
     auto fv = p.face(f);
-    for (size_t i = 0; i < fv.size(); ++i) directed[{fv[i], fv[(i + 1) % fv.size()]}] = f;
+    for (size_t i = 0; i < fv.size(); ++i) d.push_back({fv[i], fv[(i + 1) % fv.size()], f});
   }
+  std::sort(d.begin(), d.end(), [](const Directed& x, const Directed& y) {
+    return std::tie(x.v0, x.v1, x.f) < std::tie(y.v0, y.v1, y.f);
+  });
+  size_t n = 0;
+  for (size_t i = 0; i < d.size(); ++i) {
+    if (i + 1 < d.size() && d[i + 1].v0 == d[i].v0 && d[i + 1].v1 == d[i].v1) continue;
+    d[n++] = d[i];
+  }
+  d.resize(n);
+  return d;
+}
+
+// The face that runs v0 -> v1, or -1.
+int faceOfDirected(const std::vector<Directed>& d, int v0, int v1) {
+  const auto it = std::lower_bound(d.begin(), d.end(), std::pair{v0, v1}, [](const Directed& x, const std::pair<int, int>& k) {
+    return std::tie(x.v0, x.v1) < std::tie(k.first, k.second);
+  });
+  return it != d.end() && it->v0 == v0 && it->v1 == v1 ? it->f : -1;
+}
+
+constexpr const char* kOpenEdge = "polyhedron is not closed: an edge has only one face";
+
+void buildEdges(ConvexPolyhedron& p, const std::vector<Directed>& d) {
   p.edges.clear();
-  for (const auto& [key, f] : directed) {
-    if (key.first > key.second) continue;
-    auto it = directed.find({key.second, key.first});
-    if (it == directed.end()) throw GeomError("polyhedron is not closed: an edge has only one face");
-    p.edges.push_back({key.first, key.second, f, it->second});
+  for (const Directed& e : d) {
+    if (e.v0 > e.v1) continue;
+    const int across = faceOfDirected(d, e.v1, e.v0);
+    if (across < 0) throw GeomError(kOpenEdge);
+    p.edges.push_back({e.v0, e.v1, e.f, across});
   }
 }
 
-}  // namespace
-
-std::vector<int> faceNeighbours(const ConvexPolyhedron& p) {
-  std::map<std::pair<int, int>, int> directed;  // (v0, v1) -> the face it runs counter-clockwise around
-  for (int f = 0; f < p.faceCount(); ++f) {
-    auto fv = p.face(f);
-    for (size_t i = 0; i < fv.size(); ++i) directed[{fv[i], fv[(i + 1) % fv.size()]}] = f;
-  }
+std::vector<int> faceNeighbours(const ConvexPolyhedron& p, const std::vector<Directed>& d) {
   std::vector<int> across(p.faceVertices.size());
   for (int f = 0; f < p.faceCount(); ++f) {
     auto fv = p.face(f);
     for (size_t i = 0; i < fv.size(); ++i) {
-      const auto it = directed.find({fv[(i + 1) % fv.size()], fv[i]});
-      if (it == directed.end()) throw GeomError("polyhedron is not closed: an edge has only one face");
-      across[p.faceStart[f] + i] = it->second;
+      const int g = faceOfDirected(d, fv[(i + 1) % fv.size()], fv[i]);
+      if (g < 0) throw GeomError(kOpenEdge);
+      across[p.faceStart[f] + i] = g;
     }
   }
   return across;
 }
+
+}  // namespace
+
+std::vector<int> faceNeighbours(const ConvexPolyhedron& p) { return faceNeighbours(p, directedEdges(p)); }
 
 ConvexPolyhedron fromFaces(std::vector<Vec3> vertices, const std::vector<std::vector<int>>& faces,
                            std::vector<std::uint8_t> faceTags) {
@@ -87,8 +114,9 @@ ConvexPolyhedron fromFaces(std::vector<Vec3> vertices, const std::vector<std::ve
     for (int i : f) d += n.dot(p.vertices[i]);
     p.planes.push_back({n, d / static_cast<double>(f.size())});
   }
-  buildEdges(p);
-  p.faceNeighbour = faceNeighbours(p);
+  const std::vector<Directed> directed = directedEdges(p);
+  buildEdges(p, directed);
+  p.faceNeighbour = faceNeighbours(p, directed);
   p.vertexFaceStart.assign(p.vertices.size() + 1, 0);
   for (int v : p.faceVertices) ++p.vertexFaceStart[v + 1];
   for (size_t v = 0; v < p.vertices.size(); ++v) p.vertexFaceStart[v + 1] += p.vertexFaceStart[v];
@@ -119,27 +147,51 @@ ConvexPolyhedron convexHull(std::span<const Vec3> points, double relTol) {
   std::vector<Point> pts;
   pts.reserve(points.size());
   for (const Vec3& x : points) pts.emplace_back(x.x(), x.y(), x.z());
-  Mesh mesh;
-  CGAL::convex_hull_3(pts.begin(), pts.end(), mesh);
-  if (mesh.number_of_faces() < 4) throw GeomError("points are coplanar: no solid hull");
-
-  // Hull vertices and triangles.
-  std::vector<Vec3> hv(mesh.num_vertices());
-  for (auto vd : mesh.vertices()) {
-    const Point& q = mesh.point(vd);
-    hv[vd.idx()] = Vec3(q.x(), q.y(), q.z());
+  // The hull as a triangle soup, not a Surface_mesh: the mesh's copy builds a hash map node per
+  // halfedge, which was most of loading a big YADE file. The result below does not depend on the
+  // triangles' order or numbering (canonical numbering at the end).
+  std::vector<Point> hullPoints;
+  std::vector<std::array<std::size_t, 3>> tris;
+  // The filtered traits the mesh overload would pick (exact orientation tests); the soup overload's
+  // default is the plain kernel, whose rounded planes can leave the hull inconsistent.
+  using Traits = CGAL::Convex_hull_traits_3<K, CGAL::Default, CGAL::Tag_true>;
+  using Soup = std::vector<std::array<std::size_t, 3>>;
+  CGAL::convex_hull_3<std::vector<Point>::iterator, Point, std::vector<Point>, Soup, Traits>(pts.begin(), pts.end(),
+                                                                                             hullPoints, tris, Traits());
+  const size_t nt = tris.size();
+  if (nt < 4) throw GeomError("points are coplanar: no solid hull");
+  std::vector<Vec3> hv(hullPoints.size());
+  for (size_t v = 0; v < hullPoints.size(); ++v) hv[v] = Vec3(hullPoints[v].x(), hullPoints[v].y(), hullPoints[v].z());
+  // Outward, counter-clockwise triangles: the soup of a four-point hull (a tetrahedron made directly)
+  // can come back turned inside out.
+  double volume6 = 0.0;
+  for (const auto& t : tris) volume6 += hv[t[0]].dot(hv[t[1]].cross(hv[t[2]]));
+  if (volume6 < 0.0)
+    for (auto& t : tris) std::swap(t[1], t[2]);
+  // Halfedge 3t + i runs from corner i of triangle t to corner i + 1; opp[h] is the halfedge across.
+  auto source = [&](size_t h) { return static_cast<int>(tris[h / 3][h % 3]); };
+  auto target = [&](size_t h) { return static_cast<int>(tris[h / 3][(h % 3 + 1) % 3]); };
+  auto next = [](size_t h) { return h - h % 3 + (h % 3 + 1) % 3; };
+  std::vector<std::array<int, 3>> directed(3 * nt);  // (source, target, halfedge), sorted
+  for (size_t h = 0; h < 3 * nt; ++h) directed[h] = {source(h), target(h), static_cast<int>(h)};
+  std::sort(directed.begin(), directed.end());
+  std::vector<size_t> opp(3 * nt);
+  for (size_t h = 0; h < 3 * nt; ++h) {
+    const std::array<int, 3> key{target(h), source(h), -1};
+    const auto it = std::lower_bound(directed.begin(), directed.end(), key);
+    // A flat point set comes back as one polygon's triangles, open at its rim.
+    if (it == directed.end() || (*it)[0] != key[0] || (*it)[1] != key[1]) throw GeomError("points are coplanar: no solid hull");
+    opp[h] = static_cast<size_t>((*it)[2]);
   }
-  const size_t nt = mesh.num_faces();
   std::vector<Vec3> triN(nt);
   std::vector<double> triArea(nt);
-  for (auto fd : mesh.faces()) {
-    const auto h = mesh.halfedge(fd);
-    const Vec3& p0 = hv[mesh.source(h).idx()];
-    const Vec3& p1 = hv[mesh.target(h).idx()];
-    const Vec3& p2 = hv[mesh.target(mesh.next(h)).idx()];
+  for (size_t t = 0; t < nt; ++t) {
+    const Vec3& p0 = hv[tris[t][0]];
+    const Vec3& p1 = hv[tris[t][1]];
+    const Vec3& p2 = hv[tris[t][2]];
     const Vec3 c = (p1 - p0).cross(p2 - p0);
-    triArea[fd.idx()] = 0.5 * c.norm();
-    triN[fd.idx()] = c.normalized();
+    triArea[t] = 0.5 * c.norm();
+    triN[t] = c.normalized();
   }
   // Grow each face from the largest unassigned triangle (the most reliable plane) over adjacent
   // triangles whose corners lie in its plane; growing over adjacency keeps each face one convex region.
@@ -148,24 +200,23 @@ ConvexPolyhedron convexHull(std::span<const Vec3> points, double relTol) {
   std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return triArea[x] > triArea[y]; });
   std::vector<int> faceOf(nt, -1);
   int nfaces = 0;
-  std::vector<Mesh::Face_index> stack;
+  std::vector<size_t> stack;
   for (int seed : order) {
     if (faceOf[seed] >= 0) continue;
-    const Mesh::Face_index sf(static_cast<Mesh::size_type>(seed));
     const Vec3 n = triN[seed];
-    const double d = n.dot(hv[mesh.target(mesh.halfedge(sf)).idx()]);
+    const double d = n.dot(hv[tris[seed][1]]);
     faceOf[seed] = nfaces;
-    stack.assign(1, sf);
+    stack.assign(1, static_cast<size_t>(seed));
     while (!stack.empty()) {
-      const auto f = stack.back();
+      const size_t f = stack.back();
       stack.pop_back();
-      for (auto h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) {
-        const auto g = mesh.face(mesh.opposite(h));
-        if (g == Mesh::null_face() || faceOf[g.idx()] >= 0 || triN[g.idx()].dot(n) <= 0.0) continue;
+      for (size_t h = 3 * f; h < 3 * f + 3; ++h) {
+        const size_t g = opp[h] / 3;
+        if (faceOf[g] >= 0 || triN[g].dot(n) <= 0.0) continue;
         bool on = true;
-        for (auto v : CGAL::vertices_around_face(mesh.halfedge(g), mesh)) on = on && std::abs(n.dot(hv[v.idx()]) - d) <= tol;
+        for (size_t v : tris[g]) on = on && std::abs(n.dot(hv[v]) - d) <= tol;
         if (!on) continue;
-        faceOf[g.idx()] = nfaces;
+        faceOf[g] = nfaces;
         stack.push_back(g);
       }
     }
@@ -175,18 +226,15 @@ ConvexPolyhedron convexHull(std::span<const Vec3> points, double relTol) {
   // Each face's boundary loop from the halfedges whose opposite triangle belongs to another face; walking
   // the same halfedges from both sides keeps neighbouring faces consistent.
   std::vector<std::vector<int>> loops(nfaces);
-  std::vector<char> done(mesh.num_halfedges(), 0);
-  auto faceOfHalfedge = [&](Mesh::Halfedge_index h) { return faceOf[mesh.face(h).idx()]; };
-  for (auto h0 : mesh.halfedges()) {
-    if (done[h0.idx()] || mesh.is_border(h0)) continue;
+  auto faceOfHalfedge = [&](size_t h) { return faceOf[h / 3]; };
+  for (size_t h0 = 0; h0 < 3 * nt; ++h0) {
     const int f = faceOfHalfedge(h0);
-    if (faceOfHalfedge(mesh.opposite(h0)) == f || !loops[f].empty()) continue;
-    auto h = h0;
-    for (size_t guard = 0; guard <= mesh.num_halfedges(); ++guard) {
-      done[h.idx()] = 1;
-      loops[f].push_back(static_cast<int>(mesh.source(h).idx()));
-      auto nx = mesh.next(h);
-      while (faceOfHalfedge(mesh.opposite(nx)) == f) nx = mesh.next(mesh.opposite(nx));
+    if (faceOfHalfedge(opp[h0]) == f || !loops[f].empty()) continue;
+    size_t h = h0;
+    for (size_t guard = 0; guard <= 3 * nt; ++guard) {
+      loops[f].push_back(source(h));
+      size_t nx = next(h);
+      while (faceOfHalfedge(opp[nx]) == f) nx = next(opp[nx]);
       h = nx;
       if (h == h0) break;
     }
