@@ -18,17 +18,10 @@ namespace {
 
 // Splits the text into non-comment, non-blank lines, keeping their numbers for messages. Lines are
 // views into the text (it outlives the parse): a 100 000-grain file has millions of them, and a string
-// stream per line cost more than the hulls.
-struct Lines {
-  std::vector<std::pair<int, std::string_view>> rows;
-  size_t next = 0;
-  int total = 0;  // lines in the text: where an unexpected end of file is reported
-};
-
-// As std::getline splits: at every '\n'; a last line without one counts, an empty end does not.
-Lines splitLines(const std::string& text) {
-  Lines l;
-  const std::string_view all(text);
+// stream per line cost more than the hulls. As std::getline splits: at every '\n'; a last line without
+// one counts, an empty end does not.
+void splitLines(YadeRecords& r) {
+  const std::string_view all(*r.text);
   int number = 0;
   size_t pos = 0;
   while (pos < all.size()) {
@@ -38,10 +31,9 @@ Lines splitLines(const std::string& text) {
     ++number;
     const size_t first = line.find_first_not_of(" \t\r");
     if (first == std::string_view::npos || line[first] == '#') continue;
-    l.rows.emplace_back(number, line);
+    r.rows.push_back({number, line});
   }
-  l.total = std::max(number, 1);
-  return l;
+  r.totalLines = std::max(number, 1);
 }
 
 // Whitespace-separated tokens of one line (the characters operator>> skips in the C locale), into `t`.
@@ -117,83 +109,136 @@ void checkSurface(const YadePolyhedron& p, const std::string& name) {
 
 }  // namespace
 
-std::vector<YadePolyhedron> parseYadeText(const std::string& text, const std::string& name) {
-  Lines lines = splitLines(text);
-  std::vector<YadePolyhedron> out;
-  std::vector<std::string_view> h, t;  // tokens of the current line, reused
-  while (lines.next < lines.rows.size()) {
-    const auto& [headerLine, header] = lines.rows[lines.next++];
-    tokens(header, h);
-    YadePolyhedron p;
-    long nv = 0, nf = 0;
-    if (h.size() != 3 || !parseNumber(h[0], p.id) || !parseNumber(h[1], nv) || !parseNumber(h[2], nf))
-      throw InputError(name, headerLine, "expected a polyhedron header 'id nvertices nfaces', got '" + std::string(header) + "'");
-    if (nv < 4) throw InputError(name, headerLine, "a polyhedron needs at least 4 vertices, header says " + std::to_string(nv));
-    if (nf < 4) throw InputError(name, headerLine, "a polyhedron needs at least 4 faces, header says " + std::to_string(nf));
-    if (nv > maxVertices || nf > maxFaces)
-      throw InputError(name, headerLine,
-                       "implausible vertex or face count " + std::to_string(nv) + " " + std::to_string(nf) +
-                           " (at most " + std::to_string(maxVertices) + " vertices and " + std::to_string(maxFaces) +
-                           " faces per polyhedron)");
-    p.line = headerLine;
-    // Where a record line belongs: with a wrong count in a header the lines that follow are taken for
-    // something else, and this says for what.
-    auto of = [&](const char* what, long i, long n) {
-      return " (" + std::string(what) + " " + std::to_string(i + 1) + " of " + std::to_string(n) + " of polyhedron " +
-             std::to_string(p.id) + ", header line " + std::to_string(headerLine) + ")";
-    };
-    // Nothing is reserved from the header's counts: a wrong count must not allocate for it.
-    for (long i = 0; i < nv; ++i) {
-      if (lines.next >= lines.rows.size())
-        throw InputError(name, lines.total,
-                         "file ends inside polyhedron " + std::to_string(p.id) + " (header line " +
-                             std::to_string(headerLine) + "): expected " + std::to_string(nv) + " vertices, found " +
-                             std::to_string(i));
-      const auto& [ln, row] = lines.rows[lines.next++];
-      tokens(row, t);
-      geom::Vec3 v;
-      if (t.size() != 3 || !parseNumber(t[0], v.x()) || !parseNumber(t[1], v.y()) || !parseNumber(t[2], v.z()))
-        throw InputError(name, ln, "expected a vertex 'x y z', got '" + std::string(row) + "'" + of("vertex", i, nv));
-      if (!v.allFinite()) throw InputError(name, ln, "vertex coordinate is not finite" + of("vertex", i, nv));
-      p.vertices.push_back(v);
-      p.vertexLines.push_back(ln);
+YadeRecords scanYadeText(std::string text, std::string name) {
+  YadeRecords r;
+  r.text = std::make_unique<const std::string>(std::move(text));
+  r.name = std::move(name);
+  splitLines(r);
+  std::vector<std::string_view> h;
+  size_t next = 0;
+  try {
+    while (next < r.rows.size()) {
+      const auto& [headerLine, header] = r.rows[next];
+      tokens(header, h);
+      YadeRecords::Record rec{next, 0, 0, 0};
+      long& nv = rec.vertices;
+      long& nf = rec.faces;
+      if (h.size() != 3 || !parseNumber(h[0], rec.id) || !parseNumber(h[1], nv) || !parseNumber(h[2], nf))
+        throw InputError(r.name, headerLine, "expected a polyhedron header 'id nvertices nfaces', got '" + std::string(header) + "'");
+      if (nv < 4) throw InputError(r.name, headerLine, "a polyhedron needs at least 4 vertices, header says " + std::to_string(nv));
+      if (nf < 4) throw InputError(r.name, headerLine, "a polyhedron needs at least 4 faces, header says " + std::to_string(nf));
+      if (nv > maxVertices || nf > maxFaces)
+        throw InputError(r.name, headerLine,
+                         "implausible vertex or face count " + std::to_string(nv) + " " + std::to_string(nf) +
+                             " (at most " + std::to_string(maxVertices) + " vertices and " + std::to_string(maxFaces) +
+                             " faces per polyhedron)");
+      r.records.push_back(rec);  // a record cut short by the end of the file says so when parsed
+      next += 1 + static_cast<size_t>(nv + nf);
     }
-    for (long i = 0; i < nf; ++i) {
-      if (lines.next >= lines.rows.size())
-        throw InputError(name, lines.total,
-                         "file ends inside polyhedron " + std::to_string(p.id) + " (header line " +
-                             std::to_string(headerLine) + "): expected " + std::to_string(nf) + " faces, found " +
-                             std::to_string(i));
-      const auto& [ln, row] = lines.rows[lines.next++];
-      tokens(row, t);
-      if (t.size() < 3)
-        throw InputError(name, ln, "a face needs at least 3 vertex indices, got '" + std::string(row) + "'" + of("face", i, nf));
-      std::vector<int> face;
-      for (const auto& s : t) {
-        int k = 0;
-        if (!parseNumber(s, k)) throw InputError(name, ln, "expected vertex indices, got '" + std::string(s) + "'" + of("face", i, nf));
-        if (k < 0 || k >= nv)
-          throw InputError(name, ln, "vertex index " + std::string(s) + " out of range 0.." + std::to_string(nv - 1) + of("face", i, nf));
-        if (std::find(face.begin(), face.end(), k) != face.end())
-          throw InputError(name, ln, "vertex index " + std::string(s) + " appears twice in one face" + of("face", i, nf));
-        face.push_back(k);
-      }
-      p.faces.push_back(std::move(face));
-      p.faceLines.push_back(ln);
-    }
-    checkSurface(p, name);
-    out.push_back(std::move(p));
+    if (r.records.empty()) throw InputError(r.name, 0, "no polyhedra (the file is empty or holds only comments)");
+  } catch (const InputError&) {
+    r.scanError = std::current_exception();
   }
-  if (out.empty()) throw InputError(name, 0, "no polyhedra (the file is empty or holds only comments)");
+  return r;
+}
+
+YadePolyhedron parseYadeRecord(const YadeRecords& r, size_t index) {
+  const YadeRecords::Record& rec = r.records[index];
+  const std::string& name = r.name;
+  const int headerLine = r.rows[rec.header].line;
+  const long nv = rec.vertices, nf = rec.faces;
+  YadePolyhedron p;
+  p.id = rec.id;
+  p.line = headerLine;
+  // Where a record line belongs: with a wrong count in a header the lines that follow are taken for
+  // something else, and this says for what.
+  auto of = [&](const char* what, long i, long n) {
+    return " (" + std::string(what) + " " + std::to_string(i + 1) + " of " + std::to_string(n) + " of polyhedron " +
+           std::to_string(p.id) + ", header line " + std::to_string(headerLine) + ")";
+  };
+  std::vector<std::string_view> t;
+  size_t next = rec.header + 1;
+  // Reserved for the rows that are there, not for what a wrong count in the header says.
+  const size_t rows = r.rows.size() - next;
+  p.vertices.reserve(std::min(rows, static_cast<size_t>(nv)));
+  p.vertexLines.reserve(p.vertices.capacity());
+  for (long i = 0; i < nv; ++i) {
+    if (next >= r.rows.size())
+      throw InputError(name, r.totalLines,
+                       "file ends inside polyhedron " + std::to_string(p.id) + " (header line " +
+                           std::to_string(headerLine) + "): expected " + std::to_string(nv) + " vertices, found " +
+                           std::to_string(i));
+    const auto& [ln, row] = r.rows[next++];
+    tokens(row, t);
+    geom::Vec3 v;
+    if (t.size() != 3 || !parseNumber(t[0], v.x()) || !parseNumber(t[1], v.y()) || !parseNumber(t[2], v.z()))
+      throw InputError(name, ln, "expected a vertex 'x y z', got '" + std::string(row) + "'" + of("vertex", i, nv));
+    if (!v.allFinite()) throw InputError(name, ln, "vertex coordinate is not finite" + of("vertex", i, nv));
+    p.vertices.push_back(v);
+    p.vertexLines.push_back(ln);
+  }
+  p.faces.reserve(std::min(r.rows.size() - next, static_cast<size_t>(nf)));
+  p.faceLines.reserve(p.faces.capacity());
+  for (long i = 0; i < nf; ++i) {
+    if (next >= r.rows.size())
+      throw InputError(name, r.totalLines,
+                       "file ends inside polyhedron " + std::to_string(p.id) + " (header line " +
+                           std::to_string(headerLine) + "): expected " + std::to_string(nf) + " faces, found " +
+                           std::to_string(i));
+    const auto& [ln, row] = r.rows[next++];
+    tokens(row, t);
+    if (t.size() < 3)
+      throw InputError(name, ln, "a face needs at least 3 vertex indices, got '" + std::string(row) + "'" + of("face", i, nf));
+    std::vector<int> face;
+    face.reserve(t.size());
+    for (const auto& s : t) {
+      int k = 0;
+      if (!parseNumber(s, k)) throw InputError(name, ln, "expected vertex indices, got '" + std::string(s) + "'" + of("face", i, nf));
+      if (k < 0 || k >= nv)
+        throw InputError(name, ln, "vertex index " + std::string(s) + " out of range 0.." + std::to_string(nv - 1) + of("face", i, nf));
+      if (std::find(face.begin(), face.end(), k) != face.end())
+        throw InputError(name, ln, "vertex index " + std::string(s) + " appears twice in one face" + of("face", i, nf));
+      face.push_back(k);
+    }
+    p.faces.push_back(std::move(face));
+    p.faceLines.push_back(ln);
+  }
+  checkSurface(p, name);
+  return p;
+}
+
+std::vector<YadePolyhedron> parseYadeText(const std::string& text, const std::string& name) {
+  const YadeRecords r = scanYadeText(text, name);
+  std::vector<YadePolyhedron> out;
+  out.reserve(r.records.size());
+  for (size_t k = 0; k < r.records.size(); ++k) out.push_back(parseYadeRecord(r, k));
+  if (r.scanError) std::rethrow_exception(r.scanError);
   return out;
 }
 
-std::vector<YadePolyhedron> readYadeText(const std::string& path) {
+YadeRecords readYadeRecords(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, "cannot open file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parseYadeText(ss.str(), path);
+  std::string text;
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  in.seekg(0, std::ios::beg);
+  if (size > 0) {
+    text.resize(static_cast<size_t>(size));
+    in.read(text.data(), size);
+    text.resize(static_cast<size_t>(in.gcount()));
+  }
+  if (in.bad()) throw InputError(path, 0, "cannot read file");
+  return scanYadeText(std::move(text), path);
+}
+
+std::vector<YadePolyhedron> readYadeText(const std::string& path) {
+  const YadeRecords r = readYadeRecords(path);
+  std::vector<YadePolyhedron> out;
+  out.reserve(r.records.size());
+  for (size_t k = 0; k < r.records.size(); ++k) out.push_back(parseYadeRecord(r, k));
+  if (r.scanError) std::rethrow_exception(r.scanError);
+  return out;
 }
 
 geom::ConvexPolyhedron toConvexPolyhedron(const YadePolyhedron& p, const std::string& file, double mergeTolerance) {

@@ -78,25 +78,32 @@ void Parser::grains(Table& root) {
     if (tol > 1e-3) t.fail(*g->get("merge_tolerance"), "merge_tolerance", "must be at most 1e-3 (a relative tolerance)");
     const std::string path = existing(t, "yade", *yade);
     nested(t, "yade", [&] {
-      std::vector<io::YadePolyhedron> polys = io::readYadeText(path);
-      // Hulls and principal frames are independent per polyhedron and most of a big file's load: made
-      // on all cores, each into its own slot; the first failure in file order is reported, as before.
-      const int n = static_cast<int>(polys.size());
-      std::vector<geom::PrincipalShape> made(polys.size());
-      std::vector<std::exception_ptr> failed(polys.size());
+      const io::YadeRecords records = io::readYadeRecords(path);
+      // Records are parsed, hulled and put in their principal frames on all cores, each into its own
+      // slot, and each parsed polyhedron is dropped once hulled. Errors come out as a serial reading
+      // gives them: the first bad record in file order, then a bad header, then the first polyhedron
+      // that is not a convex solid.
+      const int n = static_cast<int>(records.records.size());
+      std::vector<geom::PrincipalShape> made(records.records.size());
+      std::vector<std::exception_ptr> badRecord(records.records.size()), badShape(records.records.size());
       auto make = [&](int begin, int end, int) {
         for (int i = begin; i < end; ++i) {
+          io::YadePolyhedron p;
           try {
-            const io::YadePolyhedron& p = polys[i];
+            p = io::parseYadeRecord(records, static_cast<size_t>(i));
+          } catch (...) {
+            badRecord[i] = std::current_exception();
+            continue;
+          }
+          try {
             const geom::ConvexPolyhedron hull = io::toConvexPolyhedron(p, path, tol);
             try {
               made[i] = geom::toPrincipalFrame(hull);
             } catch (const geom::GeomError& e) {
               throw InputError(path, p.line, std::string("polyhedron ") + std::to_string(p.id) + ": " + e.what());
             }
-            polys[i] = {};  // done with it: a smaller heap keeps the allocator fast for the hulls still to come
           } catch (...) {
-            failed[i] = std::current_exception();
+            badShape[i] = std::current_exception();
           }
         }
       };
@@ -104,9 +111,13 @@ void Parser::grains(Table& root) {
       const int threads = n > 4 * kChunk ? static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 8u)) : 1;
       WorkerPool pool(threads);
       pool.forChunks(n, kChunk, make);
-      scene.shapes.reserve(scene.shapes.size() + polys.size());
+      for (const auto& e : badRecord)
+        if (e) std::rethrow_exception(e);
+      if (records.scanError) std::rethrow_exception(records.scanError);
+      for (const auto& e : badShape)
+        if (e) std::rethrow_exception(e);
+      scene.shapes.reserve(scene.shapes.size() + made.size());
       for (int i = 0; i < n; ++i) {
-        if (failed[i]) std::rethrow_exception(failed[i]);
         solver::GrainSpec s;
         s.shape = static_cast<int>(scene.shapes.size());
         s.material = mat;

@@ -266,8 +266,24 @@ TEST(Scene, ManyYadeGrainsMatchTheSerialReadingAndReportTheFirstError) {
   } catch (const InputError& e) {
     message = e.what();
   }
-  std::filesystem::remove(file);
   EXPECT_NE(message.find("polyhedron 400"), std::string::npos) << message;
+  // Records are parsed in parallel too, but as a serial reading orders the errors: a malformed record
+  // anywhere comes before any polyhedron that is not a solid, and a bad header after the records.
+  auto reported = [&](const std::string& tail) {
+    std::ofstream(file, std::ios::app) << tail;
+    try {
+      parseScene(scene, "scene.toml", dir);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string header = reported("not a header\n");
+  EXPECT_NE(header.find("expected a polyhedron header 'id nvertices nfaces', got 'not a header'"), std::string::npos) << header;
+  io::writeYadeText(file, many);
+  const std::string record = reported("900 4 4\n0 0 0\n1 0 0\n0 1 x\n0 0 1\n0 2 1\n0 1 3\n0 3 2\n1 2 3\nnot a header\n");
+  EXPECT_NE(record.find("expected a vertex 'x y z', got '0 1 x' (vertex 3 of 4 of polyhedron 900"), std::string::npos) << record;
+  std::filesystem::remove(file);
 }
 
 }  // namespace

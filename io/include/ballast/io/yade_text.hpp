@@ -6,8 +6,11 @@
 
 #include "ballast/geom/polyhedron.hpp"
 
+#include <exception>
+#include <memory>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace ballast::io {
@@ -29,6 +32,35 @@ std::vector<YadePolyhedron> readYadeText(const std::string& path);
 
 // Parses text already in memory; `name` is used in error messages.
 std::vector<YadePolyhedron> parseYadeText(const std::string& text, const std::string& name);
+
+// A file split into its polyhedron records without parsing them: one pass over the lines reads the
+// headers only, so that the records (most of a big file's parse) can then be parsed in any order and
+// on any number of threads. parseYadeText is scanYadeText followed by parseYadeRecord for every record.
+struct YadeRecords {
+  struct Row {
+    int line;
+    std::string_view text;
+  };
+  struct Record {
+    size_t header;  // index of the header row; its vertex and face rows follow
+    int id;
+    long vertices, faces;
+  };
+  std::unique_ptr<const std::string> text;  // the file's contents: rows are views into it (kept in place)
+  std::string name;       // for messages
+  std::vector<Row> rows;  // non-blank, non-comment lines
+  int totalLines = 0;
+  std::vector<Record> records;
+  // Set when a header is malformed (or there is no record): the records before it are listed, and
+  // their own errors come first, as they come earlier in the file. A record cut short by the end of
+  // the file is listed; parsing it says so.
+  std::exception_ptr scanError;
+};
+YadeRecords scanYadeText(std::string text, std::string name);
+YadeRecords readYadeRecords(const std::string& path);  // throws InputError when the file cannot be read
+
+// Parses and checks record k (the errors readYadeText names for it).
+YadePolyhedron parseYadeRecord(const YadeRecords& records, size_t k);
 
 // Relative tolerance of the convexity check, times the diagonal of the polyhedron's bounding box: far
 // above the round-off of YADE's 9-digit output (faces of the shipped packing are planar to 2e-8), far
