@@ -48,10 +48,10 @@ void BM_BedLoad(benchmark::State& state) {
   double read = 0, build = 0, grains = 0;
   for (auto _ : state) {
     const auto t0 = Clock::now();
-    const run::Scene scene = run::parseScene(text, "bed.toml", dir);
+    run::Scene scene = run::parseScene(text, "bed.toml", dir);
     read += seconds(t0);
     const auto t1 = Clock::now();
-    run::BuiltScene built = run::buildSimulation(scene, 2);
+    run::BuiltScene built = run::buildSimulationTakingShapes(scene, 2);  // as `ballast run` does
     build += seconds(t1);
     grains = built.sim->bodies().size();
   }

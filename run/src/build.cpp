@@ -37,9 +37,10 @@ void enterWall(const Scene& scene, int index, double t0, solver::Simulation& sim
   sim.addWall(spec);
 }
 
-BuiltScene buildSimulation(const Scene& scene, int threads) {
+namespace {
+
+BuiltScene build(const Scene& scene, std::vector<geom::ConvexPolyhedron> shapes, int threads) {
   BuiltScene out;
-  std::vector<geom::ConvexPolyhedron> shapes = scene.shapes;
   std::vector<solver::GrainSpec> grains = scene.grains;
   for (size_t i = 0; i < scene.fills.size(); ++i) {
     const GrainFill& f = scene.fills[i];
@@ -75,6 +76,16 @@ BuiltScene buildSimulation(const Scene& scene, int threads) {
     throw InputError(scene.file, 0, e.what());
   }
   return out;
+}
+
+}  // namespace
+
+BuiltScene buildSimulation(const Scene& scene, int threads) { return build(scene, scene.shapes, threads); }
+
+BuiltScene buildSimulationTakingShapes(Scene& scene, int threads) {
+  std::vector<geom::ConvexPolyhedron> shapes = std::move(scene.shapes);
+  scene.shapes.clear();
+  return build(scene, std::move(shapes), threads);
 }
 
 }  // namespace ballast::run

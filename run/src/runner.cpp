@@ -523,7 +523,7 @@ std::string overridesText(const SceneOverrides& o) {
 std::unique_ptr<Session> Session::start(Scene scene, const std::string& outDir, int threads, const RunControl& control) {
   // Everything that can be refused is checked before the folder is made.
   const auto t0 = Clock::now();
-  BuiltScene built = buildSimulation(scene, threads);
+  BuiltScene built = buildSimulationTakingShapes(scene, threads);  // the run reads the simulation's shapes
   const double buildSeconds = secondsSince(t0);
   prepareFolder(outDir, scene);
   auto log = std::make_unique<Log>(control.progress, scene.output.log.empty() ? "" : outDir + "/" + scene.output.log, false);

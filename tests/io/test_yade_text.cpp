@@ -45,6 +45,44 @@ TEST(YadeText, ParsesPolyhedraAndComments) {
   EXPECT_NEAR(geom::massProperties(t).volume, 1.0 / 6.0, 1e-15);
 }
 
+// The records can be parsed in any order (the scene parses them on all cores): the scan reads only the
+// headers, and each record gives what the whole-file parse gives for it.
+TEST(YadeText, ScanListsRecordsAndDefersAHeaderError) {
+  const std::string two = std::string(kTetra) + kTetra;
+  const io::YadeRecords r = io::scanYadeText(two + "9 4\n", "in.txt");
+  ASSERT_EQ(r.records.size(), 2u);
+  EXPECT_EQ(r.records[1].id, 7);
+  EXPECT_EQ(r.records[1].vertices, 4);
+  EXPECT_EQ(r.records[1].faces, 4);
+  ASSERT_TRUE(r.scanError);
+  try {
+    std::rethrow_exception(r.scanError);
+  } catch (const ballast::InputError& e) {
+    EXPECT_STREQ(e.what(), "in.txt:21: expected a polyhedron header 'id nvertices nfaces', got '9 4'");
+  }
+  const auto whole = io::parseYadeText(two, "in.txt");
+  const io::YadePolyhedron second = io::parseYadeRecord(r, 1);
+  EXPECT_EQ(second.line, whole[1].line);
+  EXPECT_EQ(second.vertices, whole[1].vertices);
+  EXPECT_EQ(second.faces, whole[1].faces);
+  EXPECT_EQ(second.faceLines, whole[1].faceLines);
+  // A bad record before the bad header is what the whole-file parse reports.
+  std::string bad = two + "9 4\n";
+  bad.replace(bad.find("1 0 0"), 5, "1 0 z");
+  EXPECT_NE(errorOf(bad).find("in.txt:4: expected a vertex 'x y z', got '1 0 z'"), std::string::npos) << errorOf(bad);
+  // A record cut short by the end of the file is listed, and parsing it says so.
+  const io::YadeRecords cut = io::scanYadeText(std::string(kTetra) + "8 4 4\n0 0 0\n", "in.txt");
+  ASSERT_EQ(cut.records.size(), 2u);
+  EXPECT_FALSE(cut.scanError);
+  try {
+    io::parseYadeRecord(cut, 1);
+    ADD_FAILURE() << "a cut record parsed";
+  } catch (const ballast::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("file ends inside polyhedron 8 (header line 11): expected 4 vertices, found 1"),
+              std::string::npos) << e.what();
+  }
+}
+
 TEST(YadeText, ReadsTheShippedPacking) {
   const auto p = io::readYadeText(BALLAST_DATA_DIR "/yade-packing-241.txt");
   ASSERT_EQ(p.size(), 241u);

@@ -2,6 +2,7 @@
 // naming the key and the line.
 #include "ballast/base/files.hpp"
 #include "ballast/io/yade_text.hpp"
+#include "ballast/run/build.hpp"
 #include "ballast/run/runner.hpp"
 
 #include <gtest/gtest.h>
@@ -248,6 +249,15 @@ TEST(Scene, ManyYadeGrainsMatchTheSerialReadingAndReportTheFirstError) {
     ASSERT_EQ(s.shapes[i].faceVertices, ps.shape.faceVertices) << i;
     ASSERT_EQ(s.grains[i].pose.t, ps.placed.t) << i;
     ASSERT_EQ(s.grains[i].pose.q.coeffs(), ps.placed.q.coeffs()) << i;
+  }
+  // `ballast run` moves the shapes into the simulation rather than copying them: the same simulation.
+  Scene taken = s;
+  const BuiltScene copied = buildSimulation(s, 1), moved = buildSimulationTakingShapes(taken, 1);
+  EXPECT_TRUE(taken.shapes.empty());
+  ASSERT_EQ(moved.sim->shapes().size(), copied.sim->shapes().size());
+  for (size_t i = 0; i < back.size(); ++i) {
+    ASSERT_EQ(moved.sim->shapes()[i].vertices, copied.sim->shapes()[i].vertices) << i;
+    ASSERT_EQ(moved.sim->bodies().pose[i].t, copied.sim->bodies().pose[i].t) << i;
   }
   // Two flat polyhedra (coplanar vertices), in different chunks: the first one is reported.
   auto flat = [](int id) {

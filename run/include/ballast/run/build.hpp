@@ -22,6 +22,9 @@ struct BuiltScene {
 // threads > 0 overrides the scene's. InputError naming the scene when a fill places no grain or the
 // solver refuses the scene's shapes or materials.
 BuiltScene buildSimulation(const Scene& scene, int threads = 0);
+// The same, moving the scene's shapes into the simulation instead of copying them (scene.shapes is
+// empty afterwards): a big YADE bed's shapes are most of its memory, and copying them most of the build.
+BuiltScene buildSimulationTakingShapes(Scene& scene, int threads = 0);
 
 // Adds the scene's wall `index` (spec.enter is the stage now starting) at time `t0`: a wall on the grains
 // is moved along its normal until it touches the grains' extreme vertex; a time function counted from
