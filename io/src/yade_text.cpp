@@ -156,6 +156,11 @@ YadePolyhedron parseYadeRecord(const YadeRecords& r, size_t index) {
     return " (" + std::string(what) + " " + std::to_string(i + 1) + " of " + std::to_string(n) + " of polyhedron " +
            std::to_string(p.id) + ", header line " + std::to_string(headerLine) + ")";
   };
+  auto endsInside = [&](const char* what, long n, long found) {
+    throw InputError(name, r.totalLines,
+                     "file ends inside polyhedron " + std::to_string(p.id) + " (header line " + std::to_string(headerLine) +
+                         "): expected " + std::to_string(n) + " " + what + ", found " + std::to_string(found));
+  };
   std::vector<std::string_view> t;
   size_t next = rec.header + 1;
   // Reserved for the rows that are there, not for what a wrong count in the header says.
@@ -163,11 +168,7 @@ YadePolyhedron parseYadeRecord(const YadeRecords& r, size_t index) {
   p.vertices.reserve(std::min(rows, static_cast<size_t>(nv)));
   p.vertexLines.reserve(p.vertices.capacity());
   for (long i = 0; i < nv; ++i) {
-    if (next >= r.rows.size())
-      throw InputError(name, r.totalLines,
-                       "file ends inside polyhedron " + std::to_string(p.id) + " (header line " +
-                           std::to_string(headerLine) + "): expected " + std::to_string(nv) + " vertices, found " +
-                           std::to_string(i));
+    if (next >= r.rows.size()) endsInside("vertices", nv, i);
     const auto& [ln, row] = r.rows[next++];
     tokens(row, t);
     geom::Vec3 v;
@@ -180,11 +181,7 @@ YadePolyhedron parseYadeRecord(const YadeRecords& r, size_t index) {
   p.faces.reserve(std::min(r.rows.size() - next, static_cast<size_t>(nf)));
   p.faceLines.reserve(p.faces.capacity());
   for (long i = 0; i < nf; ++i) {
-    if (next >= r.rows.size())
-      throw InputError(name, r.totalLines,
-                       "file ends inside polyhedron " + std::to_string(p.id) + " (header line " +
-                           std::to_string(headerLine) + "): expected " + std::to_string(nf) + " faces, found " +
-                           std::to_string(i));
+    if (next >= r.rows.size()) endsInside("faces", nf, i);
     const auto& [ln, row] = r.rows[next++];
     tokens(row, t);
     if (t.size() < 3)
@@ -207,13 +204,21 @@ YadePolyhedron parseYadeRecord(const YadeRecords& r, size_t index) {
   return p;
 }
 
-std::vector<YadePolyhedron> parseYadeText(const std::string& text, const std::string& name) {
-  const YadeRecords r = scanYadeText(text, name);
+namespace {
+
+// Every record in file order, then the scan's own error: the order of a serial reading.
+std::vector<YadePolyhedron> parseAll(const YadeRecords& r) {
   std::vector<YadePolyhedron> out;
   out.reserve(r.records.size());
   for (size_t k = 0; k < r.records.size(); ++k) out.push_back(parseYadeRecord(r, k));
   if (r.scanError) std::rethrow_exception(r.scanError);
   return out;
+}
+
+}  // namespace
+
+std::vector<YadePolyhedron> parseYadeText(const std::string& text, const std::string& name) {
+  return parseAll(scanYadeText(text, name));
 }
 
 YadeRecords readYadeRecords(const std::string& path) {
@@ -232,14 +237,7 @@ YadeRecords readYadeRecords(const std::string& path) {
   return scanYadeText(std::move(text), path);
 }
 
-std::vector<YadePolyhedron> readYadeText(const std::string& path) {
-  const YadeRecords r = readYadeRecords(path);
-  std::vector<YadePolyhedron> out;
-  out.reserve(r.records.size());
-  for (size_t k = 0; k < r.records.size(); ++k) out.push_back(parseYadeRecord(r, k));
-  if (r.scanError) std::rethrow_exception(r.scanError);
-  return out;
-}
+std::vector<YadePolyhedron> readYadeText(const std::string& path) { return parseAll(readYadeRecords(path)); }
 
 geom::ConvexPolyhedron toConvexPolyhedron(const YadePolyhedron& p, const std::string& file, double mergeTolerance) {
   const std::string poly = "polyhedron " + std::to_string(p.id);
