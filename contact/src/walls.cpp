@@ -89,7 +89,7 @@ constexpr double kSteepFace = 1e-7;
 // face lies in a vertical plane, which cuts the disk in a chord; the part outside is the polygon beyond
 // the chord's ends, along the horizontal direction in the face. Each side is a half-plane clip, its
 // area summed by the shoelace formula as the clipped polygon is streamed.
-double steepFaceOutside(std::span<const int> face, const Vec3* w, const Vec3& n, double R) {
+double steepFaceOutside(std::span<const geom::ShapeIndex> face, const Vec3* w, const Vec3& n, double R) {
   const double nh = std::hypot(n.x(), n.y());
   const double ux = -n.y() / nh, uy = n.x() / nh;  // horizontal, in the face
   const Vec3& p0 = w[face[0]];

@@ -197,12 +197,10 @@ int clipByPlane(IntersectWorkspace& ws, const ConvexPolyhedron* fromA, int cur, 
   };
 
   const int* fs;
-  const int* fv;
   const FaceSource* nb;
   int nf;
   if (fromA) {
     fs = fromA->faceStart.data();
-    fv = fromA->faceVertices.data();
     nb = nullptr;  // every face of A borders another face of A
     ws.visit.clear();
     for (int v : ws.live) {
@@ -219,7 +217,6 @@ int clipByPlane(IntersectWorkspace& ws, const ConvexPolyhedron* fromA, int cur, 
     nf = static_cast<int>(ws.visit.size());
   } else {
     fs = ws.faceStart[cur].data();
-    fv = ws.faceVerts[cur].data();
     nb = ws.edgeNeighbour[cur].data();
     nf = static_cast<int>(ws.faceStart[cur].size()) - 1;
   }
@@ -233,55 +230,60 @@ int clipByPlane(IntersectWorkspace& ws, const ConvexPolyhedron* fromA, int cur, 
   int* OV = ofv.data();
   FaceSource* ON = onb.data();
   int n = 0;
-  for (int i = 0; i < nf; ++i) {
-    const int f = fromA ? ws.visit[i] : i;
-    const int s = fs[f], e = fs[f + 1];
-    const FaceSource src = fromA ? FaceSource::A : ws.faceSource[cur][f];
-    const int org = fromA ? f : ws.faceOrigin[cur][f];
-    const int start = n;
-    bool allOn = true;
-    // Every emitted vertex starts an edge that runs along the input edge it came from, unless it is
-    // followed by another point in the plane (handled below).
-    for (int k = s; k < e; ++k) {
-      const int u = fv[k];
-      const int v = fv[k + 1 < e ? k + 1 : s];
-      const double du = ws.dist[u], dv = ws.dist[v];
-      if (du <= 0.0) {
-        const FaceSource across = nb ? nb[k] : FaceSource::A;
-        ON[n] = across;
-        OV[n++] = u;
-        allOn &= du == 0.0;
-        if (du < 0.0 && dv > 0.0) {
-          ON[n] = across;  // provisional: the edge from an exit point runs in the plane
-          OV[n++] = cutPoint(u, v);
+  // A's own faces hold 16-bit vertex numbers, the workspace's faces int: one loop for both.
+  auto clipFaces = [&](const auto* fv) __attribute__((always_inline)) {
+    for (int i = 0; i < nf; ++i) {
+      const int f = fromA ? ws.visit[i] : i;
+      const int s = fs[f], e = fs[f + 1];
+      const FaceSource src = fromA ? FaceSource::A : ws.faceSource[cur][f];
+      const int org = fromA ? f : ws.faceOrigin[cur][f];
+      const int start = n;
+      bool allOn = true;
+      // Every emitted vertex starts an edge that runs along the input edge it came from, unless it is
+      // followed by another point in the plane (handled below).
+      for (int k = s; k < e; ++k) {
+        const int u = fv[k];
+        const int v = fv[k + 1 < e ? k + 1 : s];
+        const double du = ws.dist[u], dv = ws.dist[v];
+        if (du <= 0.0) {
+          const FaceSource across = nb ? nb[k] : FaceSource::A;
+          ON[n] = across;
+          OV[n++] = u;
+          allOn &= du == 0.0;
+          if (du < 0.0 && dv > 0.0) {
+            ON[n] = across;  // provisional: the edge from an exit point runs in the plane
+            OV[n++] = cutPoint(u, v);
+          }
+        } else if (dv < 0.0) {
+          ON[n] = nb ? nb[k] : FaceSource::A;
+          OV[n++] = cutPoint(v, u);
         }
-      } else if (dv < 0.0) {
-        ON[n] = nb ? nb[k] : FaceSource::A;
-        OV[n++] = cutPoint(v, u);
+      }
+      const int end = n;
+      if (end - start < 3) {
+        n = start;
+        continue;
+      }
+      ofs.push_back(end);
+      osrc.push_back(src);
+      oorg.push_back(org);
+      // Edges of this face that lie in the cutting plane border the hole the cap must fill; a face lying
+      // wholly in the plane borders no hole.
+      if (allOn) continue;
+      for (int k = start; k < end; ++k) {
+        const int x = OV[k];
+        const int y = OV[k + 1 < end ? k + 1 : start];
+        if (ws.dist[x] == 0.0 && ws.dist[y] == 0.0) {
+          ws.capFrom.push_back(y);  // the cap runs the shared edge the other way
+          ws.capTo.push_back(x);
+          ws.capSlot.push_back(k);
+          ws.capNeighbour.push_back(src);
+        }
       }
     }
-    const int end = n;
-    if (end - start < 3) {
-      n = start;
-      continue;
-    }
-    ofs.push_back(end);
-    osrc.push_back(src);
-    oorg.push_back(org);
-    // Edges of this face that lie in the cutting plane border the hole the cap must fill; a face lying
-    // wholly in the plane borders no hole.
-    if (allOn) continue;
-    for (int k = start; k < end; ++k) {
-      const int x = OV[k];
-      const int y = OV[k + 1 < end ? k + 1 : start];
-      if (ws.dist[x] == 0.0 && ws.dist[y] == 0.0) {
-        ws.capFrom.push_back(y);  // the cap runs the shared edge the other way
-        ws.capTo.push_back(x);
-        ws.capSlot.push_back(k);
-        ws.capNeighbour.push_back(src);
-      }
-    }
-  }
+  };
+  if (fromA) clipFaces(fromA->faceVertices.data());
+  else clipFaces(ws.faceVerts[cur].data());
   const size_t nc = ws.capFrom.size();
   // Hole edges seen from both sides belong to an edge already in the plane, not to the hole.
   for (size_t i = 0; i < nc; ++i) {

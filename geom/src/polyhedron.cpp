@@ -10,6 +10,7 @@
 #include <cmath>
 #include <tuple>
 #include <numeric>
+#include <string>
 
 namespace ballast::geom {
 namespace {
@@ -18,7 +19,7 @@ using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = K::Point_3;
 
 // Newell's normal of a polygon: robust for near-degenerate polygons, its length is twice the area.
-Vec3 newellNormal(const std::vector<Vec3>& v, std::span<const int> f) {
+Vec3 newellNormal(const std::vector<Vec3>& v, std::span<const ShapeIndex> f) {
   Vec3 n = Vec3::Zero();
   for (size_t i = 0; i < f.size(); ++i) {
     const Vec3& p = v[f[i]];
@@ -72,18 +73,19 @@ void buildEdges(ConvexPolyhedron& p, const std::vector<Directed>& d) {
     if (e.v0 > e.v1) continue;
     const int across = faceOfDirected(d, e.v1, e.v0);
     if (across < 0) throw GeomError(kOpenEdge);
-    p.edges.push_back({e.v0, e.v1, e.f, across});
+    p.edges.push_back({static_cast<ShapeIndex>(e.v0), static_cast<ShapeIndex>(e.v1), static_cast<ShapeIndex>(e.f),
+                       static_cast<ShapeIndex>(across)});
   }
 }
 
-std::vector<int> faceNeighbours(const ConvexPolyhedron& p, const std::vector<Directed>& d) {
-  std::vector<int> across(p.faceVertices.size());
+std::vector<ShapeIndex> faceNeighbours(const ConvexPolyhedron& p, const std::vector<Directed>& d) {
+  std::vector<ShapeIndex> across(p.faceVertices.size());
   for (int f = 0; f < p.faceCount(); ++f) {
     auto fv = p.face(f);
     for (size_t i = 0; i < fv.size(); ++i) {
       const int g = faceOfDirected(d, fv[(i + 1) % fv.size()], fv[i]);
       if (g < 0) throw GeomError(kOpenEdge);
-      across[p.faceStart[f] + i] = g;
+      across[p.faceStart[f] + i] = static_cast<ShapeIndex>(g);
     }
   }
   return across;
@@ -91,11 +93,13 @@ std::vector<int> faceNeighbours(const ConvexPolyhedron& p, const std::vector<Dir
 
 }  // namespace
 
-std::vector<int> faceNeighbours(const ConvexPolyhedron& p) { return faceNeighbours(p, directedEdges(p)); }
+std::vector<ShapeIndex> faceNeighbours(const ConvexPolyhedron& p) { return faceNeighbours(p, directedEdges(p)); }
 
 ConvexPolyhedron fromFaces(std::vector<Vec3> vertices, const std::vector<std::vector<int>>& faces,
                            std::vector<std::uint8_t> faceTags) {
   if (!faceTags.empty() && faceTags.size() != faces.size()) throw GeomError("face tags do not match the faces in number");
+  if (vertices.size() > kMaxShapeItems || faces.size() > kMaxShapeItems)
+    throw GeomError("a shape has more than " + std::to_string(kMaxShapeItems) + " vertices or faces");
   ConvexPolyhedron p;
   p.vertices = std::move(vertices);
   p.faceStart.push_back(0);
@@ -103,7 +107,7 @@ ConvexPolyhedron fromFaces(std::vector<Vec3> vertices, const std::vector<std::ve
     if (f.size() < 3) throw GeomError("a face has fewer than three vertices");
     for (int i : f) {
       if (i < 0 || i >= p.vertexCount()) throw GeomError("a face refers to a vertex that does not exist");
-      p.faceVertices.push_back(i);
+      p.faceVertices.push_back(static_cast<ShapeIndex>(i));
     }
     p.faceStart.push_back(static_cast<int>(p.faceVertices.size()));
     Vec3 n = newellNormal(p.vertices, p.face(p.faceCount()));
@@ -123,7 +127,7 @@ ConvexPolyhedron fromFaces(std::vector<Vec3> vertices, const std::vector<std::ve
   p.vertexFaces.resize(p.faceVertices.size());
   std::vector<int> fill(p.vertexFaceStart.begin(), p.vertexFaceStart.end() - 1);
   for (int f = 0; f < p.faceCount(); ++f)
-    for (int v : p.face(f)) p.vertexFaces[fill[v]++] = f;
+    for (int v : p.face(f)) p.vertexFaces[fill[v]++] = static_cast<ShapeIndex>(f);
   p.center.setZero();
   for (const Vec3& v : p.vertices) p.center += v;
   p.center /= static_cast<double>(p.vertices.size());

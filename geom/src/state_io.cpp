@@ -20,14 +20,16 @@ void save(ByteWriter& w, const std::vector<Vec3>& v) {
 
 void save(ByteWriter& w, const ConvexPolyhedron& p) {
   save(w, p.vertices);
+  // Indices are stored as int, as before they were held in 16 bits: old checkpoints stay readable.
+  const auto wide = [](const std::vector<ShapeIndex>& v) { return std::vector<int>(v.begin(), v.end()); };
   w.putVector(p.faceStart);
-  w.putVector(p.faceVertices);
+  w.putVector(wide(p.faceVertices));
   w.put<std::uint64_t>(p.planes.size());
   for (const Plane& pl : p.planes) save(w, pl.n), w.put(pl.d);
   w.put<std::uint64_t>(p.edges.size());
-  for (const Edge& e : p.edges) w.put(e.v0), w.put(e.v1), w.put(e.f0), w.put(e.f1);
+  for (const Edge& e : p.edges) w.put<int>(e.v0), w.put<int>(e.v1), w.put<int>(e.f0), w.put<int>(e.f1);
   w.putVector(p.vertexFaceStart);
-  w.putVector(p.vertexFaces);
+  w.putVector(wide(p.vertexFaces));
   save(w, p.center);
   w.put(p.radius);
   w.putVector(p.faceTags);
@@ -62,7 +64,7 @@ ConvexPolyhedron restorePolyhedron(ByteReader& r) {
   ConvexPolyhedron p;
   p.vertices = restoreVec3s(r, "shape vertices");
   p.faceStart = r.getVector<int>("shape face offsets");
-  p.faceVertices = r.getVector<int>("shape faces");
+  const std::vector<int> faceVertices = r.getVector<int>("shape faces");
   const auto np = r.getCount("shape planes", 32);
   for (std::uint64_t i = 0; i < np; ++i) {
     Plane pl;
@@ -71,14 +73,11 @@ ConvexPolyhedron restorePolyhedron(ByteReader& r) {
     p.planes.push_back(pl);
   }
   const auto ne = r.getCount("shape edges", 16);
-  for (std::uint64_t i = 0; i < ne; ++i) {
-    Edge e;
-    e.v0 = r.get<int>("shape edge"), e.v1 = r.get<int>("shape edge");
-    e.f0 = r.get<int>("shape edge"), e.f1 = r.get<int>("shape edge");
-    p.edges.push_back(e);
-  }
+  std::vector<int> edges;
+  edges.reserve(4 * ne);
+  for (std::uint64_t i = 0; i < 4 * ne; ++i) edges.push_back(r.get<int>("shape edge"));
   p.vertexFaceStart = r.getVector<int>("shape vertex-face offsets");
-  p.vertexFaces = r.getVector<int>("shape vertex faces");
+  const std::vector<int> vertexFaces = r.getVector<int>("shape vertex faces");
   p.center = restoreVec3(r, "shape center");
   p.radius = r.get<double>("shape radius");
   p.faceTags = r.getVector<std::uint8_t>("shape face tags");
@@ -94,12 +93,18 @@ ConvexPolyhedron restorePolyhedron(ByteReader& r) {
       if (off[i] < off[i - 1]) return false;
     return true;
   };
-  bool ok = nv >= 4 && nf >= 4 && offsetsOk(p.faceStart, p.planes.size(), p.faceVertices.size()) &&
-            indexOk(p.faceVertices, nv) && offsetsOk(p.vertexFaceStart, p.vertices.size(), p.vertexFaces.size()) &&
-            indexOk(p.vertexFaces, nf);
-  for (const Edge& e : p.edges)
-    ok = ok && e.v0 >= 0 && e.v0 < nv && e.v1 >= 0 && e.v1 < nv && e.f0 >= 0 && e.f0 < nf && e.f1 >= 0 && e.f1 < nf;
-  if (!ok) r.fail("shape", "inconsistent vertex, face or edge indices");
+  const bool ok = nv >= 4 && nf >= 4 && nv <= kMaxShapeItems && nf <= kMaxShapeItems &&
+                  offsetsOk(p.faceStart, p.planes.size(), faceVertices.size()) && indexOk(faceVertices, nv) &&
+                  offsetsOk(p.vertexFaceStart, p.vertices.size(), vertexFaces.size()) && indexOk(vertexFaces, nf);
+  bool edgesOk = true;
+  for (size_t k = 0; k < edges.size(); ++k) edgesOk = edgesOk && edges[k] >= 0 && edges[k] < (k % 4 < 2 ? nv : nf);
+  if (!ok || !edgesOk) r.fail("shape", "inconsistent vertex, face or edge indices");
+  // Every index is now known to fit a ShapeIndex.
+  p.faceVertices.assign(faceVertices.begin(), faceVertices.end());
+  p.vertexFaces.assign(vertexFaces.begin(), vertexFaces.end());
+  for (size_t k = 0; k < edges.size(); k += 4)
+    p.edges.push_back({static_cast<ShapeIndex>(edges[k]), static_cast<ShapeIndex>(edges[k + 1]),
+                       static_cast<ShapeIndex>(edges[k + 2]), static_cast<ShapeIndex>(edges[k + 3])});
   if (!p.faceTags.empty() && p.faceTags.size() != p.planes.size()) r.fail("shape", "face tags do not match the faces in number");
   for (std::uint8_t t : p.faceTags)
     if (t > kCrackFace) r.fail("shape", "face tag " + std::to_string(t) + " unknown");

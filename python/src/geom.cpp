@@ -39,10 +39,14 @@ const char* normalSourceName(geom::NormalSource s) {
   return "?";
 }
 
-py::list faceList(const std::vector<int>& start, const std::vector<int>& verts, int count) {
+// Each face as an int32 array, whatever the index type it is held in (shapes: 16 bits).
+template <typename Index>
+py::list faceList(const std::vector<int>& start, const std::vector<Index>& verts, int count) {
   py::list faces;
-  for (int f = 0; f < count; ++f)
-    faces.append(array(std::span<const int>(verts.data() + start[f], static_cast<size_t>(start[f + 1] - start[f]))));
+  for (int f = 0; f < count; ++f) {
+    const std::vector<int> face(verts.begin() + start[f], verts.begin() + start[f + 1]);
+    faces.append(array(std::span<const int>(face)));
+  }
   return faces;
 }
 

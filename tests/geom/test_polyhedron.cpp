@@ -54,6 +54,33 @@ TEST(ConvexHull, RejectsDegenerateInput) {
   EXPECT_THROW(convexHull(nan), GeomError);
 }
 
+// A shape holds its vertex and face numbers in 16 bits: a hull with more faces than fit is refused, one
+// with fewer is whole.
+TEST(ConvexHull, RefusesMoreFacesThanItsIndicesHold) {
+  auto sphere = [](int n) {  // Fibonacci points, all on the hull, faces triangles: 2n - 4 of them
+    std::vector<Vec3> pts;
+    for (int i = 0; i < n; ++i) {
+      const double z = 1.0 - (2.0 * i + 1.0) / n, r = std::sqrt(1.0 - z * z), phi = 2.399963229728653 * i;
+      pts.emplace_back(r * std::cos(phi), r * std::sin(phi), z);
+    }
+    return pts;
+  };
+  const ConvexPolyhedron big = convexHull(sphere(12000));
+  EXPECT_EQ(big.vertexCount(), 12000);
+  EXPECT_EQ(big.faceCount(), 2 * 12000 - 4);
+  EXPECT_EQ(big.vertexCount() - big.edgeCount() + big.faceCount(), 2);
+  const Edge& last = big.edges.back();
+  EXPECT_TRUE(last.f0 >= 0 && last.f1 >= 0 && last.f0 < big.faceCount() && last.f1 < big.faceCount());
+  const double ball = 4.0 / 3.0 * std::acos(-1.0), inscribed = massProperties(big).volume;
+  EXPECT_TRUE(inscribed < ball && inscribed > 0.999 * ball) << inscribed;
+  try {
+    convexHull(sphere(20000));
+    ADD_FAILURE() << "a hull of 39 996 faces was accepted";
+  } catch (const GeomError& e) {
+    EXPECT_STREQ(e.what(), "a shape has more than 32767 vertices or faces");
+  }
+}
+
 TEST(MassProperties, TononWorkedExample) {
   // Tonon (2004), J. Math. Stat. 1(1): tetrahedron and its inertia about its centroid (unit density).
   const Vec3 p[4] = {{8.33220, -11.86875, 0.93355}, {0.75523, 5.00000, 16.37072},

@@ -10,10 +10,15 @@
 
 namespace ballast::geom {
 
+// A vertex or face number inside one shape. Grains have tens of each, and every grain of a big bed
+// has its own shape, so 16 bits halve the memory of the index arrays (offsets stay int).
+using ShapeIndex = std::int16_t;
+inline constexpr int kMaxShapeItems = 32767;  // vertices, and faces, of one shape
+
 // An edge v0->v1 as it runs counter-clockwise round face f0 seen from outside; f1 is the face across it.
 struct Edge {
-  int v0 = -1, v1 = -1;
-  int f0 = -1, f1 = -1;
+  ShapeIndex v0 = -1, v1 = -1;
+  ShapeIndex f0 = -1, f1 = -1;
 };
 
 // Face tags: where a face came from. Shapes made by convexHull or fromFaces without tags have none
@@ -25,12 +30,12 @@ inline constexpr std::uint8_t kCrackFace = 1;
 struct ConvexPolyhedron {
   std::vector<Vec3> vertices;
   std::vector<int> faceStart;     // faceCount()+1 offsets into faceVertices
-  std::vector<int> faceVertices;  // each face counter-clockwise seen from outside
+  std::vector<ShapeIndex> faceVertices;  // each face counter-clockwise seen from outside
   std::vector<Plane> planes;      // one per face, outward unit normal
   std::vector<Edge> edges;
   std::vector<int> vertexFaceStart;  // vertexCount()+1 offsets into vertexFaces
-  std::vector<int> vertexFaces;      // faces around each vertex, ascending
-  std::vector<int> faceNeighbour;    // per faceVertices entry: the face across the edge that starts there
+  std::vector<ShapeIndex> vertexFaces;    // faces around each vertex, ascending
+  std::vector<ShapeIndex> faceNeighbour;  // per faceVertices entry: the face across the edge that starts there
   Vec3 center = Vec3::Zero();        // mean of the vertices: a point well inside
   double radius = 0.0;               // largest distance of a vertex from `center`
   // One tag per face (kOriginalFace, kCrackFace), or empty: all original. No kernel computation reads
@@ -40,7 +45,7 @@ struct ConvexPolyhedron {
   int faceCount() const { return static_cast<int>(planes.size()); }
   int vertexCount() const { return static_cast<int>(vertices.size()); }
   int edgeCount() const { return static_cast<int>(edges.size()); }
-  std::span<const int> face(int f) const {
+  std::span<const ShapeIndex> face(int f) const {
     return {faceVertices.data() + faceStart[f], static_cast<size_t>(faceStart[f + 1] - faceStart[f])};
   }
   std::uint8_t faceTag(int f) const { return faceTags.empty() ? kOriginalFace : faceTags[f]; }
@@ -50,7 +55,8 @@ struct ConvexPolyhedron {
 // closer than `relTol` times the point cloud's extent to a face plane count as on it: the default only
 // absorbs round-off, so faces of rounded input that are not quite planar stay split into exact triangles
 // and the solid is exactly the hull of the points.
-// Throws GeomError when the points are fewer than four, not finite, or (nearly) coplanar.
+// Throws GeomError when the points are fewer than four, not finite, or (nearly) coplanar, or when the
+// hull has more than kMaxShapeItems vertices or faces.
 ConvexPolyhedron convexHull(std::span<const Vec3> points, double relTol = 1e-12);
 
 // The box [lo, hi] (lo < hi componentwise): its 8 corners, corner k at (k & 1 ? hi.x : lo.x,
@@ -61,13 +67,14 @@ inline ConvexPolyhedron makeBox(const Vec3& size) { return makeBox(-0.5 * size, 
 
 // Builds faces, planes and edges from vertices and counter-clockwise faces that are known to be a
 // convex polyhedron (no hull computed). Used by the clipping path and by tests. `faceTags`, one per
-// face or empty, becomes the result's faceTags; throws GeomError when its count differs.
+// face or empty, becomes the result's faceTags; throws GeomError when its count differs, and when there
+// are more than kMaxShapeItems vertices or faces.
 ConvexPolyhedron fromFaces(std::vector<Vec3> vertices, const std::vector<std::vector<int>>& faces,
                            std::vector<std::uint8_t> faceTags = {});
 
 // The face across the edge that starts at each faceVertices entry (what fromFaces puts into
 // faceNeighbour); throws GeomError when an edge has no face across.
-std::vector<int> faceNeighbours(const ConvexPolyhedron& p);
+std::vector<ShapeIndex> faceNeighbours(const ConvexPolyhedron& p);
 
 // The same polyhedron with every vertex mapped through `pose` (topology and face tags unchanged).
 ConvexPolyhedron transformed(const ConvexPolyhedron& p, const Pose& pose);
