@@ -1,6 +1,7 @@
 #include "ballast/contact/pipeline.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cassert>
 #include <chrono>
 
@@ -90,6 +91,7 @@ void ContactPipeline::setWorkers(WorkerPool* pool) {
   pool_ = pool;
   const size_t n = pool ? static_cast<size_t>(pool->size()) : 1;
   narrowWs_.resize(n);
+  spills_.resize(n);
   wallWs_.resize(n);
   wallHits_.resize(n);
 }
@@ -157,29 +159,71 @@ void ContactPipeline::update(std::span<const geom::Pose> poses) {
   const auto t1 = Clock::now();
   syncPairs();
   stats_.candidatePairs = static_cast<int>(pairs_.size());
-  if (results_.size() < pairs_.size()) {
-    results_.resize(pairs_.size() + pairs_.size() / 4);
-    outcomes_.resize(results_.size());
-  }
-  // Parallel part: every pair writes only its own state, outcome byte and (when touching) result slot.
+  if (outcomes_.size() < pairs_.size()) outcomes_.resize(pairs_.size() + pairs_.size() / 4);
+  const int npairs = static_cast<int>(pairs_.size());
+  const int nchunks = (npairs + kResultChunk - 1) / kResultChunk;
+  if (chunkStart_.size() < static_cast<size_t>(nchunks)) chunkStart_.resize(nchunks + nchunks / 4);
+  // Before any step has measured it, room for a third of the pairs touching, as in dense packings
+  // (YADE's 241 grains: 0.31): a spill allocates in a worker thread, whose malloc arena keeps the memory.
+  if (results_.empty()) results_.resize(static_cast<size_t>(npairs) / 3 + 64);
+  std::atomic<size_t> resultFill{0};
+  // Parallel part: every pair writes only its own state and outcome byte, every chunk its own results.
   auto narrow = [&](int begin, int end, int worker) {
+    assert(begin % kResultChunk == 0);
     NarrowPhaseWorkspace& ws = narrowWs_[worker];
-    for (int i = begin; i < end; ++i) {
-      Pair& p = pairs_[i];
-      const bool wasTouching = p.state.touching;
-      geom::IntersectionStructure* s = p.state.structureSlot >= 0 ? &structures_[p.state.structureSlot] : nullptr;
-      const NarrowOutcome o = collide(shapes_[bodies_[p.key.a].shape], poses[p.key.a], shapes_[bodies_[p.key.b].shape],
-                                      poses[p.key.b], p.state, ws, results_[i], options_.narrow, s);
-      outcomes_[i] = static_cast<std::uint8_t>(static_cast<unsigned>(o) | (wasTouching ? kWasTouching : 0u));
+    ContactGeometry local[kResultChunk];
+    for (int c0 = begin; c0 < end; c0 += kResultChunk) {
+      const int c1 = std::min(end, c0 + kResultChunk);
+      int k = 0;
+      for (int i = c0; i < c1; ++i) {
+        Pair& p = pairs_[i];
+        const bool wasTouching = p.state.touching;
+        geom::IntersectionStructure* s = p.state.structureSlot >= 0 ? &structures_[p.state.structureSlot] : nullptr;
+        const NarrowOutcome o = collide(shapes_[bodies_[p.key.a].shape], poses[p.key.a], shapes_[bodies_[p.key.b].shape],
+                                        poses[p.key.b], p.state, ws, local[k], options_.narrow, s);
+        outcomes_[i] = static_cast<std::uint8_t>(static_cast<unsigned>(o) | (wasTouching ? kWasTouching : 0u));
+        if (o == NarrowOutcome::Touching) ++k;
+      }
+      const int chunk = c0 / kResultChunk;
+      chunkStart_[chunk] = 0;
+      if (k == 0) continue;
+      const size_t at = resultFill.fetch_add(static_cast<size_t>(k), std::memory_order_relaxed);
+      if (at + k <= results_.size()) {
+        std::copy(local, local + k, results_.begin() + static_cast<std::ptrdiff_t>(at));
+        chunkStart_[chunk] = static_cast<int>(at);
+      } else {
+        Spill& spill = spills_[worker];
+        spill.chunks.emplace_back(chunk, k);
+        spill.results.insert(spill.results.end(), local, local + k);
+      }
     }
   };
-  const int npairs = static_cast<int>(pairs_.size());
-  if (pool_) pool_->forChunks(npairs, 16, narrow);
+  if (pool_) pool_->forChunks(npairs, kResultChunk, narrow);
   else narrow(0, npairs, 0);
+  // Spilled chunks go after the end of results_ (the placed part may end in a gap: a chunk that did
+  // not fit); the spills are then let go, so their memory does not stay with the pipeline.
+  size_t spilled = 0;
+  for (const Spill& spill : spills_) spilled += spill.results.size();
+  if (spilled > 0) {
+    const size_t base = results_.size();
+    results_.resize(base + spilled);
+    size_t at = base;
+    for (Spill& spill : spills_) {
+      size_t from = 0;
+      for (const auto& [chunk, k] : spill.chunks) {
+        chunkStart_[chunk] = static_cast<int>(at);
+        std::copy_n(spill.results.begin() + static_cast<std::ptrdiff_t>(from), k, results_.begin() + static_cast<std::ptrdiff_t>(at));
+        from += static_cast<size_t>(k), at += static_cast<size_t>(k);
+      }
+      spill = {};
+    }
+  }
   // Serial part, in pair order: the contact list and the ended list. It reads one byte per pair and
   // the pair itself only when it touches or has just ended: on a big bed these loops are memory-bound.
   int outcomeCount[4] = {0, 0, 0, 0};
+  size_t next = 0;
   for (int i = 0; i < npairs; ++i) {
+    if (i % kResultChunk == 0) next = static_cast<size_t>(chunkStart_[i / kResultChunk]);
     const unsigned o = outcomes_[i];
     const auto outcome = static_cast<NarrowOutcome>(o & ~kWasTouching);
     ++outcomeCount[static_cast<int>(outcome)];
@@ -195,7 +239,7 @@ void ContactPipeline::update(std::span<const geom::Pose> poses) {
         }
         structures_[p.state.structureSlot].clear();
       }
-      ContactGeometry& g = results_[i];
+      ContactGeometry& g = results_[next++];
       g.a = p.key.a;
       g.b = p.key.b;
       g.isWall = false;
@@ -212,6 +256,12 @@ void ContactPipeline::update(std::span<const geom::Pose> poses) {
   stats_.newWitness = outcomeCount[static_cast<int>(NarrowOutcome::NewWitness)];
   stats_.zeroVolume = outcomeCount[static_cast<int>(NarrowOutcome::ZeroVolume)];
   stats_.touchingPairs = static_cast<int>(contacts_.size());
+  // Room for the next step's results: between 1/8 and 1/4 more than this step's.
+  const size_t touching = contacts_.size();
+  if (results_.size() < touching + touching / 8 + 64) {
+    std::vector<ContactGeometry>().swap(results_);  // its entries are spent: free before allocating
+    results_.resize(touching + touching / 4 + 64);
+  }
   stats_.narrowSeconds = secondsSince(t1);
 
   const auto t2 = Clock::now();

@@ -166,5 +166,61 @@ TEST(Pipeline, SameInputsGiveTheSameBits) {
   for (size_t k = 0; k < a.size(); ++k) ASSERT_EQ(a[k], b[k]) << k;
 }
 
+// The pipeline keeps room for the touching pairs only, first a third of the candidates: a heap where
+// nearly every pair touches overflows it (the results spill and are appended), and the contacts still
+// come out in pair order with the bits of each pair intersected on its own, on any number of workers.
+TEST(Pipeline, MoreTouchingPairsThanItsRoomStillGiveEveryContactInOrder) {
+  std::mt19937_64 rng(91);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const int n = 40;
+  std::vector<geom::ConvexPolyhedron> shapes;
+  std::vector<geom::Pose> dense;
+  for (int i = 0; i < n; ++i) {
+    shapes.push_back(paperGrain(rng));
+    dense.push_back({test::randomRotation(rng), 0.02 * Vec3(u(rng), u(rng), u(rng))});
+  }
+  std::vector<geom::Pose> sparse = dense;  // the same heap spread out ten times: few pairs at first
+  for (auto& p : sparse) p.t *= 10.0;
+  // Every pair intersected on its own, fresh: the contacts a step must report, in (a, b) order.
+  auto expected = [&](const std::vector<geom::Pose>& poses) {
+    std::vector<ContactGeometry> out;
+    NarrowPhaseWorkspace ws;
+    for (int a = 0; a < n; ++a)
+      for (int b = a + 1; b < n; ++b) {
+        PairState st;
+        ContactGeometry g;
+        if (collide(shapes[a], poses[a], shapes[b], poses[b], st, ws, g, NarrowOptions{}) == NarrowOutcome::Touching) {
+          g.a = a, g.b = b;
+          out.push_back(g);
+        }
+      }
+    return out;
+  };
+  const std::vector<ContactGeometry> few = expected(sparse), many = expected(dense);
+  ASSERT_GT(many.size(), static_cast<size_t>(n * (n - 1) / 6 + 64));  // more than the first step makes room for
+  for (int threads : {1, 2, 3}) {
+    WorkerPool pool(threads);
+    ContactPipeline pipe(shapes);
+    pipe.setWorkers(&pool);
+    for (int i = 0; i < n; ++i) pipe.addBody(i, i, sparse[i]);
+    int step = 0;
+    for (const auto* poses : {&sparse, &dense, &dense}) {
+      pipe.update(*poses);
+      const auto& want = poses == &sparse ? few : many;
+      const auto got = pipe.contacts();
+      ASSERT_EQ(got.size(), want.size()) << threads << " threads, step " << step;
+      for (size_t k = 0; k < got.size(); ++k) {
+        ASSERT_EQ(got[k].a, want[k].a) << k;
+        ASSERT_EQ(got[k].b, want[k].b) << k;
+        // The third step's pairs carry their last structure; the bits are the same as without it.
+        ASSERT_EQ(got[k].volume, want[k].volume) << k;
+        ASSERT_EQ(got[k].point, want[k].point) << k;
+        ASSERT_EQ(got[k].normal, want[k].normal) << k;
+      }
+      ++step;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace ballast::contact

@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 namespace ballast::contact {
@@ -155,8 +156,19 @@ class ContactPipeline {
   WorkerPool* pool_ = nullptr;
   std::vector<NarrowPhaseWorkspace> narrowWs_{1};  // one per worker
   std::vector<WallWorkspace> wallWs_{1};
-  std::vector<ContactGeometry> results_;  // aligned with pairs_; written for touching pairs only
-  std::vector<std::uint8_t> outcomes_;    // aligned with pairs_: NarrowOutcome | kWasTouching
+  std::vector<std::uint8_t> outcomes_;  // aligned with pairs_: NarrowOutcome | kWasTouching
+  // The touching pairs' results, sized for them rather than for every candidate pair: each chunk of
+  // kResultChunk pairs puts its touching results, in pair order, at chunkStart_[chunk] in results_
+  // (chunks land in whatever order the workers finish them). A chunk that finds results_ full goes to
+  // its worker's spill and is appended after the step, which then makes room for the next.
+  static constexpr int kResultChunk = 16;
+  std::vector<ContactGeometry> results_;  // its size is the capacity; entries are placed, not pushed
+  std::vector<int> chunkStart_;
+  struct Spill {
+    std::vector<ContactGeometry> results;
+    std::vector<std::pair<int, int>> chunks;  // (chunk, results)
+  };
+  std::vector<Spill> spills_{1};  // one per worker
   std::vector<std::vector<WallHit>> wallHits_{1};  // one per worker
   std::vector<WallHit> wallMerged_;
   PipelineStats stats_;
