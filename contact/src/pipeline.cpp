@@ -73,6 +73,8 @@ void ContactPipeline::syncPairs() {
   pairsVersion_ = broad_.pairsVersion();
   // Both lists are sorted: keep the states of surviving pairs, start new ones, report dropped contacts.
   nextPairs_.clear();
+  const size_t n = broad_.pairs().size();
+  if (nextPairs_.capacity() < n) nextPairs_.reserve(n + n / 8);  // not doubling: 64 B per candidate
   size_t i = 0;
   auto drop = [&](Pair& p) {
     if (p.state.touching) ended_.push_back({p.key.a, p.key.b, false, p.state.shearSlot});
@@ -220,6 +222,14 @@ void ContactPipeline::update(std::span<const geom::Pose> poses) {
   }
   // Serial part, in pair order: the contact list and the ended list. It reads one byte per pair and
   // the pair itself only when it touches or has just ended: on a big bed these loops are memory-bound.
+  // Every touching pair goes into the contact list and holds a structure slot: room for all of them,
+  // with 1/8 to spare, rather than what doubling would leave.
+  const size_t touching = resultFill.load();
+  if (contacts_.capacity() < touching) {
+    contacts_.reserve(touching + touching / 8);
+    contactPair_.reserve(touching + touching / 8);
+  }
+  if (structures_.capacity() < touching) structures_.reserve(touching + touching / 8);
   int outcomeCount[4] = {0, 0, 0, 0};
   size_t next = 0;
   for (int i = 0; i < npairs; ++i) {
@@ -257,7 +267,6 @@ void ContactPipeline::update(std::span<const geom::Pose> poses) {
   stats_.zeroVolume = outcomeCount[static_cast<int>(NarrowOutcome::ZeroVolume)];
   stats_.touchingPairs = static_cast<int>(contacts_.size());
   // Room for the next step's results: between 1/8 and 1/4 more than this step's.
-  const size_t touching = contacts_.size();
   if (results_.size() < touching + touching / 8 + 64) {
     std::vector<ContactGeometry>().swap(results_);  // its entries are spent: free before allocating
     results_.resize(touching + touching / 4 + 64);
