@@ -61,6 +61,7 @@ inline std::unique_ptr<solver::Simulation> bedScene(int tiles, int threads) {
   for (int k = 0; k < tiles * tiles; ++k) shapes.insert(shapes.end(), p.shapes.begin(), p.shapes.end());
   auto sim = std::make_unique<solver::Simulation>(std::move(shapes), bedMaterials(), bedOptions(threads));
   addBedWalls(*sim, tiles);
+  sim->reserveGrains(static_cast<int>(n));  // as the scene builder does
   int shape = 0;
   for (int i = 0; i < tiles; ++i)
     for (int j = 0; j < tiles; ++j)

@@ -99,6 +99,14 @@ void SweepAndPrune::insert(int id, const Aabb& box) {
   ++count_;
 }
 
+void SweepAndPrune::reserve(int ids) {
+  const size_t n = static_cast<size_t>(ids);
+  boxes_.reserve(n);
+  present_.reserve(n);
+  inList_.reserve(n);
+  for (auto& axis : axes_) axis.reserve(2 * n);
+}
+
 void SweepAndPrune::erase(int id) {
   assert(contains(id));
   present_[id] = 0;

@@ -4,7 +4,8 @@ namespace ballast::contact {
 
 NarrowOutcome collide(const geom::ConvexPolyhedron& a, const geom::Pose& pa, const geom::ConvexPolyhedron& b,
                       const geom::Pose& pb, PairState& state, NarrowPhaseWorkspace& ws, ContactGeometry& out,
-                      const NarrowOptions& options, geom::IntersectionStructure* structure) {
+                      const NarrowOptions& options, TouchMemo* memo) {
+  geom::IntersectionStructure* structure = memo ? &memo->structure : nullptr;
   using Kind = geom::SeparationWitness::Kind;
   const bool wasTouching = state.touching;
   auto separated = [&](NarrowOutcome o) {
@@ -27,12 +28,12 @@ NarrowOutcome collide(const geom::ConvexPolyhedron& a, const geom::Pose& pa, con
     }
   }
   // The last centroid serves the dual method as its interior point when still inside both grains.
-  const bool hintInside = wasTouching && options.useCentroidHint && options.method == geom::IntersectMethod::Dual &&
-                          geom::contains(a, pa, state.lastCentroid, 0.0) && geom::contains(b, pb, state.lastCentroid, 0.0);
+  const bool hintInside = memo && wasTouching && options.useCentroidHint && options.method == geom::IntersectMethod::Dual &&
+                          geom::contains(a, pa, memo->lastCentroid, 0.0) && geom::contains(b, pb, memo->lastCentroid, 0.0);
   state.witness = {};
   geom::IntersectOptions io;
   io.method = options.method;
-  io.hint = hintInside ? &state.lastCentroid : nullptr;
+  io.hint = hintInside ? &memo->lastCentroid : nullptr;
   io.polyhedron = false;  // only volume, centroid and normal are needed here
   io.structure = structure;
   geom::intersect(a, pa, b, pb, ws.intersection, ws.intersect, io);
@@ -51,7 +52,7 @@ NarrowOutcome collide(const geom::ConvexPolyhedron& a, const geom::Pose& pa, con
   if (wasTouching) ++state.age;
   else state.age = 0;
   state.touching = true;
-  state.lastCentroid = x.centroid;
+  if (memo) memo->lastCentroid = x.centroid;
   out.isNew = !wasTouching;
   out.age = state.age;
   out.shearSlot = state.shearSlot;

@@ -39,6 +39,15 @@ void ContactPipeline::addBody(int id, int shape, const geom::Pose& pose) {
   idsDirty_ = true;
 }
 
+void ContactPipeline::reserveBodies(int ids) {
+  const size_t n = static_cast<size_t>(ids);
+  bodies_.reserve(n);
+  removedFlag_.reserve(n);
+  wallStates_.reserve(n * walls_.size());
+  ids_.reserve(n);
+  broad_.reserve(ids);
+}
+
 void ContactPipeline::removeBody(int id) {
   assert(broad_.contains(id));
   broad_.erase(id);
@@ -78,7 +87,7 @@ void ContactPipeline::syncPairs() {
   size_t i = 0;
   auto drop = [&](Pair& p) {
     if (p.state.touching) ended_.push_back({p.key.a, p.key.b, false, p.state.shearSlot});
-    releaseStructure(p.state);
+    releaseMemo(p.state);
   };
   for (const BodyPair& key : broad_.pairs()) {
     while (i < pairs_.size() && pairs_[i].key < key) drop(pairs_[i++]);
@@ -87,6 +96,19 @@ void ContactPipeline::syncPairs() {
   }
   while (i < pairs_.size()) drop(pairs_[i++]);
   pairs_.swap(nextPairs_);
+}
+
+int ContactPipeline::takeMemo(PairState& s) {
+  if (s.memoSlot >= 0) return s.memoSlot;
+  if (freeMemos_.empty()) {
+    s.memoSlot = static_cast<int>(memos_.size());
+    memos_.emplace_back();
+  } else {
+    s.memoSlot = freeMemos_.back();
+    freeMemos_.pop_back();
+    memos_[s.memoSlot] = {};
+  }
+  return s.memoSlot;
 }
 
 void ContactPipeline::setWorkers(WorkerPool* pool) {
@@ -138,7 +160,7 @@ void ContactPipeline::update(std::span<const geom::Pose> poses) {
     std::erase_if(pairs_, [&](Pair& p) {
       const bool gone = removedFlag_[p.key.a] || removedFlag_[p.key.b];
       if (gone && p.state.touching) ended_.push_back({p.key.a, p.key.b, false, p.state.shearSlot});
-      if (gone) releaseStructure(p.state);
+      if (gone) releaseMemo(p.state);
       return gone;
     });
     for (int id : removed_) removedFlag_[id] = 0;
@@ -180,9 +202,9 @@ void ContactPipeline::update(std::span<const geom::Pose> poses) {
       for (int i = c0; i < c1; ++i) {
         Pair& p = pairs_[i];
         const bool wasTouching = p.state.touching;
-        geom::IntersectionStructure* s = p.state.structureSlot >= 0 ? &structures_[p.state.structureSlot] : nullptr;
+        TouchMemo* memo = p.state.memoSlot >= 0 ? &memos_[p.state.memoSlot] : nullptr;
         const NarrowOutcome o = collide(shapes_[bodies_[p.key.a].shape], poses[p.key.a], shapes_[bodies_[p.key.b].shape],
-                                        poses[p.key.b], p.state, ws, local[k], options_.narrow, s);
+                                        poses[p.key.b], p.state, ws, local[k], options_.narrow, memo);
         outcomes_[i] = static_cast<std::uint8_t>(static_cast<unsigned>(o) | (wasTouching ? kWasTouching : 0u));
         if (o == NarrowOutcome::Touching) ++k;
       }
@@ -229,7 +251,7 @@ void ContactPipeline::update(std::span<const geom::Pose> poses) {
     contacts_.reserve(touching + touching / 8);
     contactPair_.reserve(touching + touching / 8);
   }
-  if (structures_.capacity() < touching) structures_.reserve(touching + touching / 8);
+  if (memos_.capacity() < touching) memos_.reserve(touching + touching / 8);
   int outcomeCount[4] = {0, 0, 0, 0};
   size_t next = 0;
   for (int i = 0; i < npairs; ++i) {
@@ -239,17 +261,8 @@ void ContactPipeline::update(std::span<const geom::Pose> poses) {
     ++outcomeCount[static_cast<int>(outcome)];
     if (outcome == NarrowOutcome::Touching) {
       Pair& p = pairs_[i];
-      if (p.state.structureSlot < 0) {  // kept from the next step on
-        if (freeStructures_.empty()) {
-          p.state.structureSlot = static_cast<int>(structures_.size());
-          structures_.emplace_back();
-        } else {
-          p.state.structureSlot = freeStructures_.back();
-          freeStructures_.pop_back();
-        }
-        structures_[p.state.structureSlot].clear();
-      }
       ContactGeometry& g = results_[next++];
+      if (p.state.memoSlot < 0) memos_[takeMemo(p.state)].lastCentroid = g.point;  // kept from the next step on
       g.a = p.key.a;
       g.b = p.key.b;
       g.isWall = false;
@@ -259,7 +272,7 @@ void ContactPipeline::update(std::span<const geom::Pose> poses) {
       Pair& p = pairs_[i];
       ended_.push_back({p.key.a, p.key.b, false, p.state.shearSlot});
       p.state.shearSlot = -1;
-      releaseStructure(p.state);
+      releaseMemo(p.state);
     }
   }
   stats_.cachedWitness = outcomeCount[static_cast<int>(NarrowOutcome::CachedWitness)];

@@ -35,7 +35,8 @@ void ContactPipeline::saveState(ByteWriter& w) const {
     w.put(p.key.a), w.put(p.key.b);
     w.put(static_cast<std::uint8_t>(p.state.witness.kind));
     w.put(p.state.witness.i), w.put(p.state.witness.j);
-    geom::save(w, p.state.lastCentroid);
+    // The last centroid only matters while the pair touches (then it has a memo); 0 otherwise.
+    geom::save(w, p.state.memoSlot >= 0 ? memos_[p.state.memoSlot].lastCentroid : Vec3::Zero());
     w.putBool(p.state.touching);
     w.put(p.state.age), w.put(p.state.shearSlot);
   }
@@ -67,15 +68,16 @@ void ContactPipeline::restoreState(ByteReader& r) {
     if (id < 0 || id >= nb || present[id]) r.fail("pipeline removed bodies", "not a removed body");
   const auto npairs = r.getCount("pipeline pairs", 46);
   pairs_.assign(npairs, Pair{});
-  structures_.clear();  // a cache, not saved: pairs start without a structure
-  freeStructures_.clear();
+  memos_.clear();  // touching pairs get one below, with their centroid and no structure (a cache)
+  freeMemos_.clear();
   for (size_t i = 0; i < pairs_.size(); ++i) {
     Pair& q = pairs_[i];
     q.key.a = r.get<int>("pair"), q.key.b = r.get<int>("pair");
     q.state.witness.kind = r.getEnum<geom::SeparationWitness::Kind>("pair witness", 3);
     q.state.witness.i = r.get<int>("pair witness"), q.state.witness.j = r.get<int>("pair witness");
-    q.state.lastCentroid = geom::restoreVec3(r, "pair");
+    const Vec3 lastCentroid = geom::restoreVec3(r, "pair");
     q.state.touching = r.getBool("pair");
+    if (q.state.touching) memos_[takeMemo(q.state)].lastCentroid = lastCentroid;
     q.state.age = r.get<int>("pair"), q.state.shearSlot = r.get<int>("pair");
     const BodyPair& k = q.key;
     if (k.a < 0 || k.a >= k.b || k.b >= nb || bodies_[k.a].shape < 0 || bodies_[k.b].shape < 0 ||

@@ -68,6 +68,7 @@ BuiltScene build(const Scene& scene, std::vector<geom::ConvexPolyhedron> shapes,
   if (threads > 0) o.threads = threads;
   try {
     out.sim = std::make_unique<solver::Simulation>(std::move(shapes), scene.materials, o);
+    out.sim->reserveGrains(static_cast<int>(grains.size()));
     for (const solver::GrainSpec& g : grains) out.sim->addGrain(g);
     out.sim->setCrushing(scene.crushing);
     for (int w = 0; w < static_cast<int>(scene.walls.size()); ++w)

@@ -155,6 +155,16 @@ int Simulation::addGrain(const GrainSpec& g) {
   return id;
 }
 
+void Simulation::reserveGrains(int grains) {
+  const size_t n = static_cast<size_t>(grains);
+  Bodies& b = state_.bodies;
+  b.pose.reserve(n), b.velocity.reserve(n), b.angularVelocity.reserve(n), b.material.reserve(n);
+  b.angularMomentum.reserve(n), b.mass.reserve(n), b.inertia.reserve(n), b.alive.reserve(n), b.blocked.reserve(n);
+  b.externalForce.reserve(n), b.externalTorque.reserve(n), b.shape.reserve(n), b.parent.reserve(n);
+  b.generation.reserve(n), b.split.reserve(n);
+  pipe_->reserveBodies(grains);
+}
+
 int Simulation::addWall(const WallSpec& w) {
   if (w.motion != WallMotion::Fixed && w.wall.kind != contact::WallKind::Plane)
     throw std::invalid_argument("wall '" + w.name + "': only plane walls can move");

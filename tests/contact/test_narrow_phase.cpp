@@ -85,14 +85,17 @@ TEST(NarrowPhase, CachedWitnessIsReusedWhileValidAndReplacedWhenNot) {
   EXPECT_TRUE(geom::witnessSeparates(a, pa, b, pb, state.witness));
   // Pushed into A: touching, new, then aged, with the centroid kept as next step's hint.
   pb.t = Vec3(-0.015, 0.0, 0.0);
-  ASSERT_EQ(collide(a, pa, b, pb, state, ws, g), NarrowOutcome::Touching);
+  TouchMemo memo;  // as the pipeline keeps for a touching pair
+  ASSERT_EQ(collide(a, pa, b, pb, state, ws, g, NarrowOptions{}, &memo), NarrowOutcome::Touching);
   EXPECT_TRUE(g.isNew);
   EXPECT_EQ(g.age, 0);
   EXPECT_EQ(state.witness.kind, geom::SeparationWitness::Kind::None);
-  EXPECT_TRUE(geom::contains(a, pa, state.lastCentroid) && geom::contains(b, pb, state.lastCentroid));
+  EXPECT_EQ(memo.lastCentroid, g.point);
+  EXPECT_TRUE(geom::contains(a, pa, memo.lastCentroid) && geom::contains(b, pb, memo.lastCentroid));
   state.shearSlot = 17;  // the solver's handle survives while the pair touches
   pb = test::jitter(pb, rng, 1e-5, 1e-4);
-  ASSERT_EQ(collide(a, pa, b, pb, state, ws, g), NarrowOutcome::Touching);
+  ASSERT_EQ(collide(a, pa, b, pb, state, ws, g, NarrowOptions{}, &memo), NarrowOutcome::Touching);
+  EXPECT_EQ(memo.lastCentroid, g.point);
   EXPECT_FALSE(g.isNew);
   EXPECT_EQ(g.age, 1);
   EXPECT_EQ(g.shearSlot, 17);

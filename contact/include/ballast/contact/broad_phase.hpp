@@ -34,6 +34,7 @@ class SweepAndPrune {
   // Ids are the caller's non-negative body ids; an id may be reused after erase().
   void insert(int id, const Aabb& box);
   void erase(int id);
+  void reserve(int ids);  // room for ids below `ids` (the per-id arrays and the axis lists)
   void setBox(int id, const Aabb& box);
   bool contains(int id) const { return id >= 0 && id < static_cast<int>(present_.size()) && present_[id]; }
   const Aabb& box(int id) const { return boxes_[id]; }

@@ -36,16 +36,23 @@ struct ContactGeometry {
   double area = 0.0;       // the overlap projected on the contact plane, m^2 (the "area" shear model's A_c)
 };
 
-// Persistent state of one candidate pair, kept while the broad phase reports the pair.
+// Persistent state of one candidate pair, kept while the broad phase reports the pair. Candidates
+// outnumber contacts about three to one on a dense bed, so what only a touching pair needs is in its
+// TouchMemo instead.
 struct PairState {
   geom::SeparationWitness witness;  // separating plane of the last step (kind None while touching)
-  Vec3 lastCentroid = Vec3::Zero(); // intersection centroid of the last step, world
   bool touching = false;
   int age = 0;
   int shearSlot = -1;
-  // Where the pipeline keeps this pair's last intersection structure while it touches (-1: none). A
-  // cache: the result is the same bits without it, so it is not saved in checkpoints.
-  int structureSlot = -1;
+  int memoSlot = -1;  // where the pipeline keeps this pair's TouchMemo while it touches (-1: none)
+};
+
+// What a touching pair carries to its next step beside its PairState.
+struct TouchMemo {
+  Vec3 lastCentroid = Vec3::Zero();  // intersection centroid of the last step, world (the dual hint)
+  // The last intersection's structure. A cache: the result is the same bits without it, so it is not
+  // saved in checkpoints.
+  geom::IntersectionStructure structure;
 };
 
 // How the narrow phase decided (for statistics and tests).
@@ -68,10 +75,11 @@ struct NarrowOptions {
 
 // Runs the steps above and updates `state`. When the outcome is Touching, `out` holds volume, point,
 // normal, normalSource, isNew, age and shearSlot (a and b are left to the caller).
-// `structure`, when given, is the pair's last intersection structure: offered to the clip and replaced
-// by this step's (cleared when the pair does not touch).
+// `memo`, when given, is what the pair kept from its last step: its centroid is the dual method's hint
+// when the pair touched, its structure is offered to the clip; both are replaced by this step's (the
+// structure cleared when the pair does not touch). Without it, neither is used or kept.
 NarrowOutcome collide(const geom::ConvexPolyhedron& a, const geom::Pose& pa, const geom::ConvexPolyhedron& b,
                       const geom::Pose& pb, PairState& state, NarrowPhaseWorkspace& ws, ContactGeometry& out,
-                      const NarrowOptions& options = {}, geom::IntersectionStructure* structure = nullptr);
+                      const NarrowOptions& options = {}, TouchMemo* memo = nullptr);
 
 }  // namespace ballast::contact

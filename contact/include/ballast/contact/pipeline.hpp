@@ -56,6 +56,7 @@ class ContactPipeline {
   void setShapes(std::span<const geom::ConvexPolyhedron> shapes);
 
   void addBody(int id, int shape, const geom::Pose& pose);
+  void reserveBodies(int ids);  // room for ids below `ids`: the per-body arrays do not double as they grow
   void removeBody(int id);
   bool hasBody(int id) const { return broad_.contains(id); }
   int bodyCount() const { return static_cast<int>(bodies_.size()); }  // ids ever added (the largest + 1)
@@ -134,14 +135,15 @@ class ContactPipeline {
   std::vector<Wall> walls_;
   std::vector<WallState> wallStates_;  // id * walls + wall
   std::vector<Pair> pairs_, nextPairs_;  // aligned with broad_.pairs()
-  // Intersection structures of the touching pairs (PairState::structureSlot), and the free slots. A
-  // pair gets a slot in the serial pass of the step it starts touching, and gives it back when it
-  // stops or leaves the broad phase: only contacts carry one.
-  std::vector<geom::IntersectionStructure> structures_;
-  std::vector<int> freeStructures_;
-  void releaseStructure(PairState& s) {
-    if (s.structureSlot >= 0) freeStructures_.push_back(s.structureSlot);
-    s.structureSlot = -1;
+  // The touching pairs' memos (PairState::memoSlot), and the free slots. A pair gets a slot in the
+  // serial pass of the step it starts touching, and gives it back when it stops or leaves the broad
+  // phase: only contacts carry one.
+  std::vector<TouchMemo> memos_;
+  std::vector<int> freeMemos_;
+  int takeMemo(PairState& s);  // s's slot, made when it has none
+  void releaseMemo(PairState& s) {
+    if (s.memoSlot >= 0) freeMemos_.push_back(s.memoSlot);
+    s.memoSlot = -1;
   }
   std::uint64_t pairsVersion_ = ~std::uint64_t{0};
   std::vector<ContactGeometry> contacts_, wallContacts_;

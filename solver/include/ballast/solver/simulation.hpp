@@ -121,6 +121,9 @@ class Simulation {
 
   // --- building (not in the step loop; may throw std::invalid_argument) ---
   int addGrain(const GrainSpec& g);
+  // Room for `grains` grains in all, so that adding them one by one does not leave the per-grain
+  // arrays up to twice their size (a big bed's memory).
+  void reserveGrains(int grains);
   int addWall(const WallSpec& w);
   void removeGrain(int id);
   // Removes every alive grain with a vertex above `z` (the paper's 0.18 m trim); returns the count.
