@@ -279,10 +279,10 @@ void ContactPipeline::update(std::span<const geom::Pose> poses) {
   stats_.newWitness = outcomeCount[static_cast<int>(NarrowOutcome::NewWitness)];
   stats_.zeroVolume = outcomeCount[static_cast<int>(NarrowOutcome::ZeroVolume)];
   stats_.touchingPairs = static_cast<int>(contacts_.size());
-  // Room for the next step's results: between 1/8 and 1/4 more than this step's.
-  if (results_.size() < touching + touching / 8 + 64) {
+  // Room for the next step's results: between 1/16 and 1/8 more than this step's.
+  if (results_.size() < touching + touching / 16 + 64) {
     std::vector<ContactGeometry>().swap(results_);  // its entries are spent: free before allocating
-    results_.resize(touching + touching / 4 + 64);
+    results_.resize(touching + touching / 8 + 64);
   }
   stats_.narrowSeconds = secondsSince(t1);
 

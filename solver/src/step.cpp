@@ -99,7 +99,7 @@ void Simulation::assignHistories() {
     }
   state_.inherited.clear();  // only the first detection after a split takes over
   const size_t nc = gc.size() + wc.size();
-  if (forces_.size() < nc) forces_.resize(nc + nc / 4 + 16);
+  if (forces_.size() < nc) forces_.resize(nc + nc / 8 + 16);
 }
 
 // A new contact of a fragment with a partner of its parent takes over the parent contact's stored normal

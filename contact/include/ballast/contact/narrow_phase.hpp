@@ -26,12 +26,12 @@ struct ContactGeometry {
   int b = -1;
   bool isWall = false;
   bool isNew = false;    // not touching in the previous step
+  geom::NormalSource normalSource = geom::NormalSource::None;  // (beside the flags: 96 bytes, not 104)
   int age = 0;           // consecutive earlier steps this contact has touched
   int shearSlot = -1;    // the solver's shear-history handle, -1 until it sets one
   double volume = 0.0;   // overlap volume, m^3
   Vec3 point = Vec3::Zero();   // centroid of the overlap, world
   Vec3 normal = Vec3::Zero();  // unit, from A towards B
-  geom::NormalSource normalSource = geom::NormalSource::None;
   double capDepth = -1.0;  // capped by one face (plane walls always): the centroid's depth below it; -1: not
   double area = 0.0;       // the overlap projected on the contact plane, m^2 (the "area" shear model's A_c)
 };
