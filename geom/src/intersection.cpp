@@ -196,11 +196,9 @@ int clipByPlane(IntersectWorkspace& ws, const ConvexPolyhedron* fromA, int cur, 
     return id;
   };
 
-  const int* fs;
   const FaceSource* nb;
   int nf;
   if (fromA) {
-    fs = fromA->faceStart.data();
     nb = nullptr;  // every face of A borders another face of A
     ws.visit.clear();
     for (int v : ws.live) {
@@ -216,13 +214,13 @@ int clipByPlane(IntersectWorkspace& ws, const ConvexPolyhedron* fromA, int cur, 
     std::sort(ws.visit.begin(), ws.visit.end());  // face order stays A's, whatever the vertex order
     nf = static_cast<int>(ws.visit.size());
   } else {
-    fs = ws.faceStart[cur].data();
     nb = ws.edgeNeighbour[cur].data();
     nf = static_cast<int>(ws.faceStart[cur].size()) - 1;
   }
   // Output goes through raw pointers into buffers that only ever grow: a face gains at most one vertex
   // and the caps take at most two per face; faceStart, not size(), marks what is used.
-  const size_t bound = static_cast<size_t>(fs[fromA ? fromA->faceCount() : nf]) + 3 * static_cast<size_t>(nf) + 8;
+  const int entries = fromA ? fromA->faceStart[fromA->faceCount()] : ws.faceStart[cur][nf];
+  const size_t bound = static_cast<size_t>(entries) + 3 * static_cast<size_t>(nf) + 8;
   if (ofv.size() < bound) {
     ofv.resize(bound);
     onb.resize(bound);
@@ -230,8 +228,8 @@ int clipByPlane(IntersectWorkspace& ws, const ConvexPolyhedron* fromA, int cur, 
   int* OV = ofv.data();
   FaceSource* ON = onb.data();
   int n = 0;
-  // A's own faces hold 16-bit vertex numbers, the workspace's faces int: one loop for both.
-  auto clipFaces = [&](const auto* fv) __attribute__((always_inline)) {
+  // A's own faces are held in 16 bits, the workspace's faces in int: one loop for both.
+  auto clipFaces = [&](const auto* fs, const auto* fv) __attribute__((always_inline)) {
     for (int i = 0; i < nf; ++i) {
       const int f = fromA ? ws.visit[i] : i;
       const int s = fs[f], e = fs[f + 1];
@@ -282,8 +280,8 @@ int clipByPlane(IntersectWorkspace& ws, const ConvexPolyhedron* fromA, int cur, 
       }
     }
   };
-  if (fromA) clipFaces(fromA->faceVertices.data());
-  else clipFaces(ws.faceVerts[cur].data());
+  if (fromA) clipFaces(fromA->faceStart.data(), fromA->faceVertices.data());
+  else clipFaces(ws.faceStart[cur].data(), ws.faceVerts[cur].data());
   const size_t nc = ws.capFrom.size();
   // Hole edges seen from both sides belong to an edge already in the plane, not to the hole.
   for (size_t i = 0; i < nc; ++i) {

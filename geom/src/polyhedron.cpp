@@ -109,7 +109,9 @@ ConvexPolyhedron fromFaces(std::vector<Vec3> vertices, const std::vector<std::ve
       if (i < 0 || i >= p.vertexCount()) throw GeomError("a face refers to a vertex that does not exist");
       p.faceVertices.push_back(static_cast<ShapeIndex>(i));
     }
-    p.faceStart.push_back(static_cast<int>(p.faceVertices.size()));
+    if (p.faceVertices.size() > kMaxShapeEntries)
+      throw GeomError("a shape has more than " + std::to_string(kMaxShapeEntries) + " face-vertex entries");
+    p.faceStart.push_back(static_cast<ShapeOffset>(p.faceVertices.size()));
     Vec3 n = newellNormal(p.vertices, p.face(p.faceCount()));
     const double len = n.norm();
     if (!(len > 0.0)) throw GeomError("a face has zero area");
@@ -123,7 +125,8 @@ ConvexPolyhedron fromFaces(std::vector<Vec3> vertices, const std::vector<std::ve
   p.faceNeighbour = faceNeighbours(p, directed);
   p.vertexFaceStart.assign(p.vertices.size() + 1, 0);
   for (int v : p.faceVertices) ++p.vertexFaceStart[v + 1];
-  for (size_t v = 0; v < p.vertices.size(); ++v) p.vertexFaceStart[v + 1] += p.vertexFaceStart[v];
+  for (size_t v = 0; v < p.vertices.size(); ++v)
+    p.vertexFaceStart[v + 1] = static_cast<ShapeOffset>(p.vertexFaceStart[v + 1] + p.vertexFaceStart[v]);
   p.vertexFaces.resize(p.faceVertices.size());
   std::vector<int> fill(p.vertexFaceStart.begin(), p.vertexFaceStart.end() - 1);
   for (int f = 0; f < p.faceCount(); ++f)

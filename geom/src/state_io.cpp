@@ -21,14 +21,14 @@ void save(ByteWriter& w, const std::vector<Vec3>& v) {
 void save(ByteWriter& w, const ConvexPolyhedron& p) {
   save(w, p.vertices);
   // Indices are stored as int, as before they were held in 16 bits: old checkpoints stay readable.
-  const auto wide = [](const std::vector<ShapeIndex>& v) { return std::vector<int>(v.begin(), v.end()); };
-  w.putVector(p.faceStart);
+  const auto wide = [](const auto& v) { return std::vector<int>(v.begin(), v.end()); };
+  w.putVector(wide(p.faceStart));
   w.putVector(wide(p.faceVertices));
   w.put<std::uint64_t>(p.planes.size());
   for (const Plane& pl : p.planes) save(w, pl.n), w.put(pl.d);
   w.put<std::uint64_t>(p.edges.size());
   for (const Edge& e : p.edges) w.put<int>(e.v0), w.put<int>(e.v1), w.put<int>(e.f0), w.put<int>(e.f1);
-  w.putVector(p.vertexFaceStart);
+  w.putVector(wide(p.vertexFaceStart));
   w.putVector(wide(p.vertexFaces));
   save(w, p.center);
   w.put(p.radius);
@@ -63,7 +63,7 @@ std::vector<Vec3> restoreVec3s(ByteReader& r, const char* what) {
 ConvexPolyhedron restorePolyhedron(ByteReader& r) {
   ConvexPolyhedron p;
   p.vertices = restoreVec3s(r, "shape vertices");
-  p.faceStart = r.getVector<int>("shape face offsets");
+  const std::vector<int> faceStart = r.getVector<int>("shape face offsets");
   const std::vector<int> faceVertices = r.getVector<int>("shape faces");
   const auto np = r.getCount("shape planes", 32);
   for (std::uint64_t i = 0; i < np; ++i) {
@@ -76,7 +76,7 @@ ConvexPolyhedron restorePolyhedron(ByteReader& r) {
   std::vector<int> edges;
   edges.reserve(4 * ne);
   for (std::uint64_t i = 0; i < 4 * ne; ++i) edges.push_back(r.get<int>("shape edge"));
-  p.vertexFaceStart = r.getVector<int>("shape vertex-face offsets");
+  const std::vector<int> vertexFaceStart = r.getVector<int>("shape vertex-face offsets");
   const std::vector<int> vertexFaces = r.getVector<int>("shape vertex faces");
   p.center = restoreVec3(r, "shape center");
   p.radius = r.get<double>("shape radius");
@@ -94,12 +94,15 @@ ConvexPolyhedron restorePolyhedron(ByteReader& r) {
     return true;
   };
   const bool ok = nv >= 4 && nf >= 4 && nv <= kMaxShapeItems && nf <= kMaxShapeItems &&
-                  offsetsOk(p.faceStart, p.planes.size(), faceVertices.size()) && indexOk(faceVertices, nv) &&
-                  offsetsOk(p.vertexFaceStart, p.vertices.size(), vertexFaces.size()) && indexOk(vertexFaces, nf);
+                  faceVertices.size() <= kMaxShapeEntries && offsetsOk(faceStart, p.planes.size(), faceVertices.size()) &&
+                  indexOk(faceVertices, nv) && offsetsOk(vertexFaceStart, p.vertices.size(), vertexFaces.size()) &&
+                  indexOk(vertexFaces, nf);
   bool edgesOk = true;
   for (size_t k = 0; k < edges.size(); ++k) edgesOk = edgesOk && edges[k] >= 0 && edges[k] < (k % 4 < 2 ? nv : nf);
   if (!ok || !edgesOk) r.fail("shape", "inconsistent vertex, face or edge indices");
   // Every index is now known to fit a ShapeIndex.
+  p.faceStart.assign(faceStart.begin(), faceStart.end());
+  p.vertexFaceStart.assign(vertexFaceStart.begin(), vertexFaceStart.end());
   p.faceVertices.assign(faceVertices.begin(), faceVertices.end());
   p.vertexFaces.assign(vertexFaces.begin(), vertexFaces.end());
   for (size_t k = 0; k < edges.size(); k += 4)

@@ -40,8 +40,8 @@ const char* normalSourceName(geom::NormalSource s) {
 }
 
 // Each face as an int32 array, whatever the index type it is held in (shapes: 16 bits).
-template <typename Index>
-py::list faceList(const std::vector<int>& start, const std::vector<Index>& verts, int count) {
+template <typename Offset, typename Index>
+py::list faceList(const std::vector<Offset>& start, const std::vector<Index>& verts, int count) {
   py::list faces;
   for (int f = 0; f < count; ++f) {
     const std::vector<int> face(verts.begin() + start[f], verts.begin() + start[f + 1]);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 using namespace ballast::geom;
 
@@ -54,8 +55,8 @@ TEST(ConvexHull, RejectsDegenerateInput) {
   EXPECT_THROW(convexHull(nan), GeomError);
 }
 
-// A shape holds its vertex and face numbers in 16 bits: a hull with more faces than fit is refused, one
-// with fewer is whole.
+// A shape holds its vertex and face numbers and its face offsets in 16 bits: a hull with more faces,
+// or more face-vertex entries, than fit is refused, one with fewer is whole.
 TEST(ConvexHull, RefusesMoreFacesThanItsIndicesHold) {
   auto sphere = [](int n) {  // Fibonacci points, all on the hull, faces triangles: 2n - 4 of them
     std::vector<Vec3> pts;
@@ -65,20 +66,26 @@ TEST(ConvexHull, RefusesMoreFacesThanItsIndicesHold) {
     }
     return pts;
   };
-  const ConvexPolyhedron big = convexHull(sphere(12000));
-  EXPECT_EQ(big.vertexCount(), 12000);
-  EXPECT_EQ(big.faceCount(), 2 * 12000 - 4);
+  const ConvexPolyhedron big = convexHull(sphere(10000));  // 19 996 faces, 59 988 entries
+  EXPECT_EQ(big.vertexCount(), 10000);
+  EXPECT_EQ(big.faceCount(), 2 * 10000 - 4);
   EXPECT_EQ(big.vertexCount() - big.edgeCount() + big.faceCount(), 2);
+  EXPECT_EQ(big.faceStart.back(), 2 * big.edgeCount());
+  EXPECT_EQ(big.vertexFaceStart.back(), 2 * big.edgeCount());
   const Edge& last = big.edges.back();
   EXPECT_TRUE(last.f0 >= 0 && last.f1 >= 0 && last.f0 < big.faceCount() && last.f1 < big.faceCount());
   const double ball = 4.0 / 3.0 * std::acos(-1.0), inscribed = massProperties(big).volume;
   EXPECT_TRUE(inscribed < ball && inscribed > 0.999 * ball) << inscribed;
-  try {
-    convexHull(sphere(20000));
-    ADD_FAILURE() << "a hull of 39 996 faces was accepted";
-  } catch (const GeomError& e) {
-    EXPECT_STREQ(e.what(), "a shape has more than 32767 vertices or faces");
-  }
+  auto refusal = [&](int n) {
+    try {
+      convexHull(sphere(n));
+    } catch (const GeomError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(refusal(12000), "a shape has more than 65535 face-vertex entries");  // 23 996 faces
+  EXPECT_EQ(refusal(20000), "a shape has more than 32767 vertices or faces");    // 39 996 faces
 }
 
 TEST(MassProperties, TononWorkedExample) {

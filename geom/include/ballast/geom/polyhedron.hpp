@@ -10,10 +10,12 @@
 
 namespace ballast::geom {
 
-// A vertex or face number inside one shape. Grains have tens of each, and every grain of a big bed
-// has its own shape, so 16 bits halve the memory of the index arrays (offsets stay int).
+// A vertex or face number, and an offset into the face lists, inside one shape. Grains have tens of
+// each, and every grain of a big bed has its own shape, so 16 bits halve the memory of these arrays.
 using ShapeIndex = std::int16_t;
-inline constexpr int kMaxShapeItems = 32767;  // vertices, and faces, of one shape
+using ShapeOffset = std::uint16_t;
+inline constexpr int kMaxShapeItems = 32767;    // vertices, and faces, of one shape
+inline constexpr int kMaxShapeEntries = 65535;  // face-vertex entries (twice the edges) of one shape
 
 // An edge v0->v1 as it runs counter-clockwise round face f0 seen from outside; f1 is the face across it.
 struct Edge {
@@ -29,11 +31,11 @@ inline constexpr std::uint8_t kCrackFace = 1;
 
 struct ConvexPolyhedron {
   std::vector<Vec3> vertices;
-  std::vector<int> faceStart;     // faceCount()+1 offsets into faceVertices
+  std::vector<ShapeOffset> faceStart;  // faceCount()+1 offsets into faceVertices
   std::vector<ShapeIndex> faceVertices;  // each face counter-clockwise seen from outside
   std::vector<Plane> planes;      // one per face, outward unit normal
   std::vector<Edge> edges;
-  std::vector<int> vertexFaceStart;  // vertexCount()+1 offsets into vertexFaces
+  std::vector<ShapeOffset> vertexFaceStart;  // vertexCount()+1 offsets into vertexFaces
   std::vector<ShapeIndex> vertexFaces;    // faces around each vertex, ascending
   std::vector<ShapeIndex> faceNeighbour;  // per faceVertices entry: the face across the edge that starts there
   Vec3 center = Vec3::Zero();        // mean of the vertices: a point well inside
@@ -56,7 +58,7 @@ struct ConvexPolyhedron {
 // absorbs round-off, so faces of rounded input that are not quite planar stay split into exact triangles
 // and the solid is exactly the hull of the points.
 // Throws GeomError when the points are fewer than four, not finite, or (nearly) coplanar, or when the
-// hull has more than kMaxShapeItems vertices or faces.
+// hull has more than kMaxShapeItems vertices or faces or kMaxShapeEntries face-vertex entries.
 ConvexPolyhedron convexHull(std::span<const Vec3> points, double relTol = 1e-12);
 
 // The box [lo, hi] (lo < hi componentwise): its 8 corners, corner k at (k & 1 ? hi.x : lo.x,
@@ -68,7 +70,7 @@ inline ConvexPolyhedron makeBox(const Vec3& size) { return makeBox(-0.5 * size, 
 // Builds faces, planes and edges from vertices and counter-clockwise faces that are known to be a
 // convex polyhedron (no hull computed). Used by the clipping path and by tests. `faceTags`, one per
 // face or empty, becomes the result's faceTags; throws GeomError when its count differs, and when there
-// are more than kMaxShapeItems vertices or faces.
+// are more than kMaxShapeItems vertices or faces or kMaxShapeEntries face-vertex entries.
 ConvexPolyhedron fromFaces(std::vector<Vec3> vertices, const std::vector<std::vector<int>>& faces,
                            std::vector<std::uint8_t> faceTags = {});
 
