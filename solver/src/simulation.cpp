@@ -16,6 +16,8 @@ Simulation::Simulation(std::vector<geom::ConvexPolyhedron> shapes, std::vector<M
   if (!(options_.shearAlpha > 0.0) || !std::isfinite(options_.shearAlpha))
     throw std::invalid_argument("the area shear model's alpha must be positive");
   double radiusSum = 0.0;
+  shapeVolume_.reserve(shapes_.size()), shapeInertia_.reserve(shapes_.size());
+  shapeTopArea_.reserve(shapes_.size()), shapeRadius_.reserve(shapes_.size());
   for (size_t i = 0; i < shapes_.size(); ++i) {
     measureShape(static_cast<int>(i));
     radiusSum += shapeRadius_.back();
