@@ -26,7 +26,10 @@ int Simulation::allocateSlot() {
     state_.histories[s] = {};
     return s;
   }
-  state_.histories.emplace_back();
+  // Grow by 1/8, not by doubling: the histories are a contact-sized list (memory at 10^5 grains).
+  auto& h = state_.histories;
+  if (h.size() == h.capacity()) h.reserve(h.size() + h.size() / 8 + 16);
+  h.emplace_back();
   return static_cast<int>(state_.histories.size()) - 1;
 }
 
@@ -79,12 +82,6 @@ void Simulation::assignHistories() {
   }
   const auto gc = pipe_->contacts();
   const auto wc = pipe_->wallContacts();
-  // Room for the new contacts' slots with 1/8 to spare, rather than what doubling would leave.
-  size_t fresh = 0;
-  for (const auto& c : gc) fresh += c.shearSlot < 0;
-  for (const auto& c : wc) fresh += c.shearSlot < 0;
-  const size_t need = state_.histories.size() + (fresh > state_.freeSlots.size() ? fresh - state_.freeSlots.size() : 0);
-  if (state_.histories.capacity() < need) state_.histories.reserve(need + need / 8);
   for (size_t k = 0; k < gc.size(); ++k)
     if (gc[k].shearSlot < 0) {
       const int slot = allocateSlot();
