@@ -83,7 +83,7 @@ void ContactPipeline::syncPairs() {
   // Both lists are sorted: keep the states of surviving pairs, start new ones, report dropped contacts.
   nextPairs_.clear();
   const size_t n = broad_.pairs().size();
-  if (nextPairs_.capacity() < n) nextPairs_.reserve(n + n / 8);  // not doubling: 64 B per candidate
+  if (nextPairs_.capacity() < n) nextPairs_.reserve(n + n / 8);  // not doubling: one key and state (36 B) per candidate
   size_t i = 0;
   auto drop = [&](Pair& p) {
     if (p.state.touching) ended_.push_back({p.key.a, p.key.b, false, p.state.shearSlot});
@@ -244,7 +244,7 @@ void ContactPipeline::update(std::span<const geom::Pose> poses) {
   }
   // Serial part, in pair order: the contact list and the ended list. It reads one byte per pair and
   // the pair itself only when it touches or has just ended: on a big bed these loops are memory-bound.
-  // Every touching pair goes into the contact list and holds a structure slot: room for all of them,
+  // Every touching pair goes into the contact list and holds a memo slot: room for all of them,
   // with 1/8 to spare, rather than what doubling would leave.
   const size_t touching = resultFill.load();
   if (contacts_.capacity() < touching) {
