@@ -2,6 +2,7 @@
 # inside the .cpp files.
 add_library(ballast_geom
   src/polyhedron.cpp
+  src/polyhedron_block.cpp
   src/separation.cpp
   src/intersection.cpp
   src/intersection_dual.cpp

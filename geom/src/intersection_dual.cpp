@@ -20,7 +20,7 @@ namespace {
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Mesh = CGAL::Surface_mesh<K::Point_3>;
 
-bool insideAll(const std::vector<Plane>& planes, const Vec3& x, double margin) {
+bool insideAll(std::span<const Plane> planes, const Vec3& x, double margin) {
   for (const Plane& p : planes)
     if (p.signedDistance(x) > -margin) return false;
   return true;
@@ -28,12 +28,12 @@ bool insideAll(const std::vector<Plane>& planes, const Vec3& x, double margin) {
 
 // A point inside both grains from the facet-edge intersections (and the vertices of one grain inside
 // the other): these are the vertices of the intersection, so their mean lies inside it.
-bool interiorPoint(const ConvexPolyhedron& a, const std::vector<Plane>& pla, const std::vector<Vec3>& va,
-                   const ConvexPolyhedron& b, const std::vector<Plane>& plb, const std::vector<Vec3>& vb,
+bool interiorPoint(const ConvexPolyhedron& a, std::span<const Plane> pla, std::span<const Vec3> va,
+                   const ConvexPolyhedron& b, std::span<const Plane> plb, std::span<const Vec3> vb,
                    double tol, Vec3& point) {
   Vec3 sum = Vec3::Zero();
   int count = 0;
-  auto edgesAgainst = [&](const ConvexPolyhedron& p, const std::vector<Vec3>& v, const std::vector<Plane>& other) {
+  auto edgesAgainst = [&](const ConvexPolyhedron& p, std::span<const Vec3> v, std::span<const Plane> other) {
     for (const Edge& e : p.edges) {
       const Vec3& x0 = v[e.v0];
       const Vec3& x1 = v[e.v1];
@@ -65,7 +65,7 @@ void intersectDual(const ConvexPolyhedron& a, const Pose& pa, const ConvexPolyhe
                    Intersection& out, IntersectWorkspace& ws, const IntersectOptions& options) {
   const Vec3* hintWorld = options.hint;
   const Pose rel = relativePose(pa, pb);
-  std::vector<Plane> pla = a.planes, plb;
+  std::vector<Plane> pla(a.planes.begin(), a.planes.end()), plb;
   std::vector<Vec3> vb;
   for (const Plane& p : b.planes) plb.push_back(transformPlane(p, rel));
   for (const Vec3& v : b.vertices) vb.push_back(rel.apply(v));

@@ -90,9 +90,10 @@ std::optional<CutPiece> buildPiece(const ConvexPolyhedron& p, const Side& side, 
   // Each face lies in its parent's plane (the cap in the cutting plane) by construction; those planes are
   // exact, where the Newell normal of a face cut down to a few round-off lengths would not be. The Newell
   // normal must still agree in direction, or the face is turned over.
+  const std::span<Plane> exact = s.edit().planes;
   for (int f = 0; f < s.faceCount(); ++f) {
     if (!(s.planes[f].n.dot(planes[f].n) > 0.0)) return std::nullopt;
-    s.planes[f] = planes[f];
+    exact[f] = planes[f];
   }
   // The closed solid has the volume its faces gave from a point on the plane, where the cap adds only
   // what its snapped vertices stray from the plane (at most ~eps times its area): a check that the cap

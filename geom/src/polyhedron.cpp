@@ -19,7 +19,8 @@ using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = K::Point_3;
 
 // Newell's normal of a polygon: robust for near-degenerate polygons, its length is twice the area.
-Vec3 newellNormal(const std::vector<Vec3>& v, std::span<const ShapeIndex> f) {
+template <typename Face>
+Vec3 newellNormal(std::span<const Vec3> v, const Face& f) {
   Vec3 n = Vec3::Zero();
   for (size_t i = 0; i < f.size(); ++i) {
     const Vec3& p = v[f[i]];
@@ -38,11 +39,13 @@ struct Directed {
   int v0, v1, f;
 };
 
-std::vector<Directed> directedEdges(const ConvexPolyhedron& p) {
+// `faceOf(f)` gives face f's vertex numbers.
+template <typename FaceOf>
+std::vector<Directed> directedEdges(int faceCount, size_t entries, const FaceOf& faceOf) {
   std::vector<Directed> d;
-  d.reserve(p.faceVertices.size());
-  for (int f = 0; f < p.faceCount(); ++f) {
-    auto fv = p.face(f);
+  d.reserve(entries);
+  for (int f = 0; f < faceCount; ++f) {
+    const auto& fv = faceOf(f);
     for (size_t i = 0; i < fv.size(); ++i) d.push_back({fv[i], fv[(i + 1) % fv.size()], f});
   }
   std::sort(d.begin(), d.end(), [](const Directed& x, const Directed& y) {
@@ -57,6 +60,10 @@ std::vector<Directed> directedEdges(const ConvexPolyhedron& p) {
   return d;
 }
 
+std::vector<Directed> directedEdges(const ConvexPolyhedron& p) {
+  return directedEdges(p.faceCount(), p.faceVertices.size(), [&](int f) { return p.face(f); });
+}
+
 // The face that runs v0 -> v1, or -1.
 int faceOfDirected(const std::vector<Directed>& d, int v0, int v1) {
   const auto it = std::lower_bound(d.begin(), d.end(), std::pair{v0, v1}, [](const Directed& x, const std::pair<int, int>& k) {
@@ -67,19 +74,18 @@ int faceOfDirected(const std::vector<Directed>& d, int v0, int v1) {
 
 constexpr const char* kOpenEdge = "polyhedron is not closed: an edge has only one face";
 
-void buildEdges(ConvexPolyhedron& p, const std::vector<Directed>& d) {
-  p.edges.clear();
+void buildEdges(std::span<Edge> edges, const std::vector<Directed>& d) {
+  size_t k = 0;
   for (const Directed& e : d) {
     if (e.v0 > e.v1) continue;
     const int across = faceOfDirected(d, e.v1, e.v0);
     if (across < 0) throw GeomError(kOpenEdge);
-    p.edges.push_back({static_cast<ShapeIndex>(e.v0), static_cast<ShapeIndex>(e.v1), static_cast<ShapeIndex>(e.f),
-                       static_cast<ShapeIndex>(across)});
+    edges[k++] = {static_cast<ShapeIndex>(e.v0), static_cast<ShapeIndex>(e.v1), static_cast<ShapeIndex>(e.f),
+                  static_cast<ShapeIndex>(across)};
   }
 }
 
-std::vector<ShapeIndex> faceNeighbours(const ConvexPolyhedron& p, const std::vector<Directed>& d) {
-  std::vector<ShapeIndex> across(p.faceVertices.size());
+void faceNeighbours(const ConvexPolyhedron& p, const std::vector<Directed>& d, std::span<ShapeIndex> across) {
   for (int f = 0; f < p.faceCount(); ++f) {
     auto fv = p.face(f);
     for (size_t i = 0; i < fv.size(); ++i) {
@@ -88,54 +94,64 @@ std::vector<ShapeIndex> faceNeighbours(const ConvexPolyhedron& p, const std::vec
       across[p.faceStart[f] + i] = static_cast<ShapeIndex>(g);
     }
   }
-  return across;
 }
 
 }  // namespace
 
-std::vector<ShapeIndex> faceNeighbours(const ConvexPolyhedron& p) { return faceNeighbours(p, directedEdges(p)); }
+std::vector<ShapeIndex> faceNeighbours(const ConvexPolyhedron& p) {
+  std::vector<ShapeIndex> across(p.faceVertices.size());
+  faceNeighbours(p, directedEdges(p), across);
+  return across;
+}
 
 ConvexPolyhedron fromFaces(std::vector<Vec3> vertices, const std::vector<std::vector<int>>& faces,
                            std::vector<std::uint8_t> faceTags) {
   if (!faceTags.empty() && faceTags.size() != faces.size()) throw GeomError("face tags do not match the faces in number");
   if (vertices.size() > kMaxShapeItems || faces.size() > kMaxShapeItems)
     throw GeomError("a shape has more than " + std::to_string(kMaxShapeItems) + " vertices or faces");
-  ConvexPolyhedron p;
-  p.vertices = std::move(vertices);
-  p.faceStart.push_back(0);
+  size_t entries = 0;
   for (const auto& f : faces) {
     if (f.size() < 3) throw GeomError("a face has fewer than three vertices");
-    for (int i : f) {
-      if (i < 0 || i >= p.vertexCount()) throw GeomError("a face refers to a vertex that does not exist");
-      p.faceVertices.push_back(static_cast<ShapeIndex>(i));
-    }
-    if (p.faceVertices.size() > kMaxShapeEntries)
-      throw GeomError("a shape has more than " + std::to_string(kMaxShapeEntries) + " face-vertex entries");
-    p.faceStart.push_back(static_cast<ShapeOffset>(p.faceVertices.size()));
-    Vec3 n = newellNormal(p.vertices, p.face(p.faceCount()));
+    for (int i : f)
+      if (i < 0 || i >= static_cast<int>(vertices.size())) throw GeomError("a face refers to a vertex that does not exist");
+    entries += f.size();
+  }
+  if (entries > kMaxShapeEntries)
+    throw GeomError("a shape has more than " + std::to_string(kMaxShapeEntries) + " face-vertex entries");
+  // The edges first: their number sizes the block.
+  const std::vector<Directed> directed =
+      directedEdges(static_cast<int>(faces.size()), entries, [&](int f) -> const std::vector<int>& { return faces[f]; });
+  const int nedges = static_cast<int>(std::count_if(directed.begin(), directed.end(), [](const Directed& e) { return e.v0 < e.v1; }));
+  ConvexPolyhedron p({static_cast<int>(vertices.size()), static_cast<int>(faces.size()), static_cast<int>(entries), nedges,
+                      !faceTags.empty()});
+  const ConvexPolyhedron::Arrays a = p.edit();
+  std::copy(vertices.begin(), vertices.end(), a.vertices.begin());
+  size_t k = 0;
+  for (size_t f = 0; f < faces.size(); ++f) {
+    a.faceStart[f] = static_cast<ShapeOffset>(k);
+    for (int i : faces[f]) a.faceVertices[k++] = static_cast<ShapeIndex>(i);
+    a.faceStart[f + 1] = static_cast<ShapeOffset>(k);
+    Vec3 n = newellNormal(p.vertices, faces[f]);
     const double len = n.norm();
     if (!(len > 0.0)) throw GeomError("a face has zero area");
     n /= len;
     double d = 0.0;
-    for (int i : f) d += n.dot(p.vertices[i]);
-    p.planes.push_back({n, d / static_cast<double>(f.size())});
+    for (int i : faces[f]) d += n.dot(p.vertices[i]);
+    a.planes[f] = {n, d / static_cast<double>(faces[f].size())};
   }
-  const std::vector<Directed> directed = directedEdges(p);
-  buildEdges(p, directed);
-  p.faceNeighbour = faceNeighbours(p, directed);
-  p.vertexFaceStart.assign(p.vertices.size() + 1, 0);
-  for (int v : p.faceVertices) ++p.vertexFaceStart[v + 1];
-  for (size_t v = 0; v < p.vertices.size(); ++v)
-    p.vertexFaceStart[v + 1] = static_cast<ShapeOffset>(p.vertexFaceStart[v + 1] + p.vertexFaceStart[v]);
-  p.vertexFaces.resize(p.faceVertices.size());
+  buildEdges(a.edges, directed);
+  faceNeighbours(p, directed, a.faceNeighbour);
+  for (ShapeIndex v : p.faceVertices) ++a.vertexFaceStart[v + 1];
+  for (size_t v = 0; v < vertices.size(); ++v)
+    a.vertexFaceStart[v + 1] = static_cast<ShapeOffset>(a.vertexFaceStart[v + 1] + a.vertexFaceStart[v]);
   std::vector<int> fill(p.vertexFaceStart.begin(), p.vertexFaceStart.end() - 1);
   for (int f = 0; f < p.faceCount(); ++f)
-    for (int v : p.face(f)) p.vertexFaces[fill[v]++] = static_cast<ShapeIndex>(f);
+    for (int v : p.face(f)) a.vertexFaces[fill[v]++] = static_cast<ShapeIndex>(f);
+  std::copy(faceTags.begin(), faceTags.end(), a.faceTags.begin());
   p.center.setZero();
   for (const Vec3& v : p.vertices) p.center += v;
   p.center /= static_cast<double>(p.vertices.size());
   p.radius = boundingRadius(p, p.center);
-  p.faceTags = std::move(faceTags);
   return p;
 }
 
@@ -285,8 +301,9 @@ ConvexPolyhedron makeBox(const Vec3& lo, const Vec3& hi) {
 
 ConvexPolyhedron transformed(const ConvexPolyhedron& p, const Pose& pose) {
   ConvexPolyhedron r = p;
-  for (Vec3& v : r.vertices) v = pose.apply(v);
-  for (Plane& pl : r.planes) pl = transformPlane(pl, pose);
+  const ConvexPolyhedron::Arrays a = r.edit();
+  for (Vec3& v : a.vertices) v = pose.apply(v);
+  for (Plane& pl : a.planes) pl = transformPlane(pl, pose);
   r.center = pose.apply(r.center);
   return r;
 }

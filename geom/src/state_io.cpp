@@ -1,5 +1,6 @@
 #include "ballast/geom/state_io.hpp"
 
+#include <algorithm>
 #include <string>
 
 namespace ballast::geom {
@@ -13,7 +14,7 @@ void save(ByteWriter& w, const Pose& p) {
   save(w, p.t);
 }
 
-void save(ByteWriter& w, const std::vector<Vec3>& v) {
+void save(ByteWriter& w, std::span<const Vec3> v) {
   w.put<std::uint64_t>(v.size());
   for (const Vec3& x : v) save(w, x);
 }
@@ -61,16 +62,17 @@ std::vector<Vec3> restoreVec3s(ByteReader& r, const char* what) {
 }
 
 ConvexPolyhedron restorePolyhedron(ByteReader& r) {
-  ConvexPolyhedron p;
-  p.vertices = restoreVec3s(r, "shape vertices");
+  const std::vector<Vec3> vertices = restoreVec3s(r, "shape vertices");
   const std::vector<int> faceStart = r.getVector<int>("shape face offsets");
   const std::vector<int> faceVertices = r.getVector<int>("shape faces");
   const auto np = r.getCount("shape planes", 32);
+  std::vector<Plane> planes;
+  planes.reserve(np);
   for (std::uint64_t i = 0; i < np; ++i) {
     Plane pl;
     pl.n = restoreVec3(r, "shape plane");
     pl.d = r.get<double>("shape plane");
-    p.planes.push_back(pl);
+    planes.push_back(pl);
   }
   const auto ne = r.getCount("shape edges", 16);
   std::vector<int> edges;
@@ -78,10 +80,10 @@ ConvexPolyhedron restorePolyhedron(ByteReader& r) {
   for (std::uint64_t i = 0; i < 4 * ne; ++i) edges.push_back(r.get<int>("shape edge"));
   const std::vector<int> vertexFaceStart = r.getVector<int>("shape vertex-face offsets");
   const std::vector<int> vertexFaces = r.getVector<int>("shape vertex faces");
-  p.center = restoreVec3(r, "shape center");
-  p.radius = r.get<double>("shape radius");
-  p.faceTags = r.getVector<std::uint8_t>("shape face tags");
-  const int nv = p.vertexCount(), nf = p.faceCount();
+  const Vec3 center = restoreVec3(r, "shape center");
+  const double radius = r.get<double>("shape radius");
+  const std::vector<std::uint8_t> faceTags = r.getVector<std::uint8_t>("shape face tags");
+  const int nv = static_cast<int>(vertices.size()), nf = static_cast<int>(planes.size());
   auto indexOk = [](const std::vector<int>& v, int n) {
     for (int x : v)
       if (x < 0 || x >= n) return false;
@@ -94,26 +96,34 @@ ConvexPolyhedron restorePolyhedron(ByteReader& r) {
     return true;
   };
   const bool ok = nv >= 4 && nf >= 4 && nv <= kMaxShapeItems && nf <= kMaxShapeItems &&
-                  faceVertices.size() <= kMaxShapeEntries && offsetsOk(faceStart, p.planes.size(), faceVertices.size()) &&
-                  indexOk(faceVertices, nv) && offsetsOk(vertexFaceStart, p.vertices.size(), vertexFaces.size()) &&
-                  indexOk(vertexFaces, nf);
+                  faceVertices.size() <= kMaxShapeEntries && offsetsOk(faceStart, planes.size(), faceVertices.size()) &&
+                  indexOk(faceVertices, nv) && offsetsOk(vertexFaceStart, vertices.size(), vertexFaces.size()) &&
+                  vertexFaces.size() == faceVertices.size() && indexOk(vertexFaces, nf);
   bool edgesOk = true;
   for (size_t k = 0; k < edges.size(); ++k) edgesOk = edgesOk && edges[k] >= 0 && edges[k] < (k % 4 < 2 ? nv : nf);
   if (!ok || !edgesOk) r.fail("shape", "inconsistent vertex, face or edge indices");
-  // Every index is now known to fit a ShapeIndex.
-  p.faceStart.assign(faceStart.begin(), faceStart.end());
-  p.vertexFaceStart.assign(vertexFaceStart.begin(), vertexFaceStart.end());
-  p.faceVertices.assign(faceVertices.begin(), faceVertices.end());
-  p.vertexFaces.assign(vertexFaces.begin(), vertexFaces.end());
-  for (size_t k = 0; k < edges.size(); k += 4)
-    p.edges.push_back({static_cast<ShapeIndex>(edges[k]), static_cast<ShapeIndex>(edges[k + 1]),
-                       static_cast<ShapeIndex>(edges[k + 2]), static_cast<ShapeIndex>(edges[k + 3])});
-  if (!p.faceTags.empty() && p.faceTags.size() != p.planes.size()) r.fail("shape", "face tags do not match the faces in number");
-  for (std::uint8_t t : p.faceTags)
+  if (!faceTags.empty() && faceTags.size() != planes.size()) r.fail("shape", "face tags do not match the faces in number");
+  for (std::uint8_t t : faceTags)
     if (t > kCrackFace) r.fail("shape", "face tag " + std::to_string(t) + " unknown");
+  // Every index is now known to fit a ShapeIndex.
+  ConvexPolyhedron p({nv, nf, static_cast<int>(faceVertices.size()), static_cast<int>(ne), !faceTags.empty()});
+  const ConvexPolyhedron::Arrays a = p.edit();
+  std::copy(vertices.begin(), vertices.end(), a.vertices.begin());
+  std::copy(planes.begin(), planes.end(), a.planes.begin());
+  std::copy(faceStart.begin(), faceStart.end(), a.faceStart.begin());
+  std::copy(vertexFaceStart.begin(), vertexFaceStart.end(), a.vertexFaceStart.begin());
+  std::copy(faceVertices.begin(), faceVertices.end(), a.faceVertices.begin());
+  std::copy(vertexFaces.begin(), vertexFaces.end(), a.vertexFaces.begin());
+  for (size_t k = 0; k < edges.size(); k += 4)
+    a.edges[k / 4] = {static_cast<ShapeIndex>(edges[k]), static_cast<ShapeIndex>(edges[k + 1]),
+                      static_cast<ShapeIndex>(edges[k + 2]), static_cast<ShapeIndex>(edges[k + 3])};
+  std::copy(faceTags.begin(), faceTags.end(), a.faceTags.begin());
+  p.center = center;
+  p.radius = radius;
   // Derived, not stored: it follows from the faces.
   try {
-    p.faceNeighbour = faceNeighbours(p);
+    const std::vector<ShapeIndex> across = faceNeighbours(p);
+    std::copy(across.begin(), across.end(), a.faceNeighbour.begin());
   } catch (const GeomError& e) {
     r.fail("shape", e.what());
   }

@@ -41,7 +41,7 @@ const char* normalSourceName(geom::NormalSource s) {
 
 // Each face as an int32 array, whatever the index type it is held in (shapes: 16 bits).
 template <typename Offset, typename Index>
-py::list faceList(const std::vector<Offset>& start, const std::vector<Index>& verts, int count) {
+py::list faceList(std::span<const Offset> start, std::span<const Index> verts, int count) {
   py::list faces;
   for (int f = 0; f < count; ++f) {
     const std::vector<int> face(verts.begin() + start[f], verts.begin() + start[f + 1]);
@@ -95,7 +95,7 @@ void bindGeom(py::module_& m) {
       .def_static("box", [](const py::object& size) { return geom::makeBox(toVec3(size, "size")); }, py::arg("size"),
                   "The box of edge lengths `size` centred on the origin")
       .def_property_readonly("vertices", [](const ConvexPolyhedron& p) { return vectors(p.vertices); })
-      .def_property_readonly("faces", [](const ConvexPolyhedron& p) { return faceList(p.faceStart, p.faceVertices, p.faceCount()); },
+      .def_property_readonly("faces", [](const ConvexPolyhedron& p) { return faceList<geom::ShapeOffset, geom::ShapeIndex>(p.faceStart, p.faceVertices, p.faceCount()); },
                              "Vertex indices of each face, counter-clockwise seen from outside")
       .def_property_readonly("normals", [](const ConvexPolyhedron& p) {
         std::vector<Vec3> n;
@@ -142,7 +142,7 @@ void bindGeom(py::module_& m) {
         return a;
       }, "Boundary segments (m, 2, 3): edges where a facet from A meets one from B")
       .def_property_readonly("vertices", [](const geom::Intersection& i) { return vectors(i.vertices); })
-      .def_property_readonly("faces", [](const geom::Intersection& i) { return faceList(i.faceStart, i.faceVertices, i.faceCount()); })
+      .def_property_readonly("faces", [](const geom::Intersection& i) { return faceList<int, int>(std::span<const int>(i.faceStart), std::span<const int>(i.faceVertices), i.faceCount()); })
       .def_property_readonly("face_source", [](const geom::Intersection& i) {
         std::vector<int> s;
         for (geom::FaceSource f : i.faceSource) s.push_back(f == geom::FaceSource::A ? 0 : 1);

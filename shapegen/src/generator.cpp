@@ -42,12 +42,12 @@ GrainDetail generateGrainDetail(const GeneratorParams& p, std::uint64_t seed, st
   g.cellVolume = geom::massProperties(d.cell.cell).volume;
 
   // Scale about C0, then rotate: an affine map keeps the faces, only the planes change.
-  std::vector<Vec3> verts = d.cell.cell.vertices;
+  std::vector<Vec3> verts(d.cell.cell.vertices.begin(), d.cell.cell.vertices.end());
   for (Vec3& x : verts) x = d.rotation * x.cwiseProduct(g.scale);
   const auto faces = faceLists(d.cell.cell);
   const geom::PrincipalShape ps = geom::toPrincipalFrame(geom::fromFaces(std::move(verts), faces));
   // Planes rebuilt from the principal-frame vertices, exactly as a library reader rebuilds them.
-  g.shape = geom::fromFaces(ps.shape.vertices, faces);
+  g.shape = geom::fromFaces({ps.shape.vertices.begin(), ps.shape.vertices.end()}, faces);
   g.mass = ps.mass;
   g.placed = ps.placed;
   return d;

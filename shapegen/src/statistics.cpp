@@ -24,7 +24,7 @@ namespace {
 
 // The larger of the widths along the frame's first two columns: the side of the smallest square,
 // aligned with those columns, that holds the projection along the third column.
-double squareSide(const std::vector<Vec3>& v, const Mat3& r) {
+double squareSide(std::span<const Vec3> v, const Mat3& r) {
   const Vec3 u = r.col(0), w = r.col(1);
   double ulo = std::numeric_limits<double>::infinity(), uhi = -ulo, wlo = ulo, whi = -ulo;
   for (const Vec3& x : v) {
@@ -37,7 +37,7 @@ double squareSide(const std::vector<Vec3>& v, const Mat3& r) {
 
 // Compass search over small rotations of the frame (about its own axes and its diagonals) with the
 // step halved whenever no direction improves; returns the best side found.
-double refine(const std::vector<Vec3>& v, Mat3 r, double step, double minStep) {
+double refine(std::span<const Vec3> v, Mat3 r, double step, double minStep) {
   static const Vec3 dirs[] = {
       Vec3(1, 0, 0),  Vec3(-1, 0, 0), Vec3(0, 1, 0),  Vec3(0, -1, 0),  Vec3(0, 0, 1),   Vec3(0, 0, -1),
       Vec3(1, 1, 1),  Vec3(1, 1, -1), Vec3(1, -1, 1), Vec3(1, -1, -1), Vec3(-1, 1, 1),  Vec3(-1, 1, -1),
@@ -83,7 +83,7 @@ struct Candidate {
 
 // Frames with travel directions on a Fibonacci lattice of the upper hemisphere (the sign does not
 // matter) and `angles` in-plane turns in [0, 90) degrees (the square's symmetry).
-std::vector<Candidate> frameGrid(const std::vector<Vec3>& v, int directions, int angles) {
+std::vector<Candidate> frameGrid(std::span<const Vec3> v, int directions, int angles) {
   std::vector<Candidate> cands;
   cands.reserve(static_cast<size_t>(directions) * angles);
   const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
@@ -107,7 +107,7 @@ std::vector<Candidate> frameGrid(const std::vector<Vec3>& v, int directions, int
   return cands;
 }
 
-double gridThenRefine(const std::vector<Vec3>& v, int directions, int angles, int keep, double step, double minStep) {
+double gridThenRefine(std::span<const Vec3> v, int directions, int angles, int keep, double step, double minStep) {
   std::vector<Candidate> cands = frameGrid(v, directions, angles);
   const size_t k = std::min<size_t>(static_cast<size_t>(keep), cands.size());
   std::partial_sort(cands.begin(), cands.begin() + k, cands.end(),

@@ -4,13 +4,10 @@
 // checks that) and counts every allocation in ballast::test::allocations.
 #pragma once
 
-#include <atomic>
+#include "allocation_count.hpp"
+
 #include <cstdlib>
 #include <new>
-
-namespace ballast::test {
-inline std::atomic<long> allocations{0};
-}
 
 // GCC flags free() in a replaced operator delete as mismatched once it inlines the replaced operator
 // new: a false positive, malloc and free are the pair here.

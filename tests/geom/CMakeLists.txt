@@ -1,5 +1,6 @@
 add_executable(geom_tests
   test_polyhedron.cpp
+  test_polyhedron_block.cpp
   test_separation.cpp
   test_intersection.cpp
   test_state_io.cpp

@@ -7,6 +7,7 @@
 #include "ballast/geom/separation.hpp"
 #include "ballast/geom/state_io.hpp"
 #include "test_shapes.hpp"
+#include "../common/spans.hpp"
 
 #include <gtest/gtest.h>
 
@@ -120,9 +121,9 @@ void expectWhole(const ConvexPolyhedron& p, const PlaneCut& cut, bool below, Cut
   ASSERT_TRUE(there.has_value());
   EXPECT_FALSE(none.has_value());
   EXPECT_EQ(there->crackFace, -1);
-  EXPECT_EQ(there->shape.vertices, p.vertices);
-  EXPECT_EQ(there->shape.faceVertices, p.faceVertices);
-  EXPECT_EQ(there->shape.faceTags, p.faceTags);
+  EXPECT_EQ(ballast::test::vec(there->shape.vertices), ballast::test::vec(p.vertices));
+  EXPECT_EQ(ballast::test::vec(there->shape.faceVertices), ballast::test::vec(p.faceVertices));
+  EXPECT_EQ(ballast::test::vec(there->shape.faceTags), ballast::test::vec(p.faceTags));
 }
 
 // Volume and centroid of the intersection of half-spaces n.x <= d, from scratch: vertices by
@@ -320,7 +321,7 @@ TEST(PlaneCut, RandomGrainsAgreeWithABruteForceHalfSpaceIntersection) {
       EXPECT_LT(sum, 1e-12) << k << " " << j;
       // The volume-weighted centroids give the parent's.
       EXPECT_NEAR(((mb.volume * mb.centroid + ma.volume * ma.centroid) / mp.volume - mp.centroid).norm(), 0.0, 1e-12 * size);
-      std::vector<Plane> planes = p.planes;
+      std::vector<Plane> planes(p.planes.begin(), p.planes.end());
       for (int s = 0; s < 2; ++s) {
         planes.push_back(s == 0 ? plane : Plane{-plane.n, -plane.d});
         const Cell ref = bruteForceCell(planes, size);
@@ -566,7 +567,7 @@ TEST(PlaneCut, PiecesWorkWithTheKernel) {
       EXPECT_LT(inFrame.centroid.norm(), 1e-14);
       EXPECT_LT(std::abs(inFrame.inertia(0, 1)) + std::abs(inFrame.inertia(0, 2)) + std::abs(inFrame.inertia(1, 2)),
                 1e-10 * inFrame.inertia.norm());
-      EXPECT_EQ(ps.shape.faceTags, s->faceTags);
+      EXPECT_EQ(ballast::test::vec(ps.shape.faceTags), ballast::test::vec(s->faceTags));
       expectWellFormed(ps.shape, 1e-14, "principal frame");
     }
     // Inside the parent: the intersection with it is the piece (coplanar faces everywhere).
@@ -600,9 +601,9 @@ TEST(PlaneCut, PiecesComeBackFromACheckpointWithTheirTags) {
   const ConvexPolyhedron b = restorePolyhedron(r);
   const ConvexPolyhedron q = restorePolyhedron(r);
   EXPECT_TRUE(r.atEnd());
-  EXPECT_EQ(b.faceTags, cut.below->shape.faceTags);
-  EXPECT_EQ(q.faceTags, again.below->shape.faceTags);
-  EXPECT_EQ(q.vertices, again.below->shape.vertices);
+  EXPECT_EQ(ballast::test::vec(b.faceTags), ballast::test::vec(cut.below->shape.faceTags));
+  EXPECT_EQ(ballast::test::vec(q.faceTags), ballast::test::vec(again.below->shape.faceTags));
+  EXPECT_EQ(ballast::test::vec(q.vertices), ballast::test::vec(again.below->shape.vertices));
   EXPECT_EQ(massProperties(q).volume, massProperties(again.below->shape).volume);
   // Cut once more after the round trip: q's two crack faces stay tagged in the pieces they reach.
   const PlaneCut third = cutByPlane(q, makePlane(Vec3(0, 0, 1), massProperties(q).centroid.z()));

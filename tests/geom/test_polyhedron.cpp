@@ -1,4 +1,5 @@
 #include "test_shapes.hpp"
+#include "../common/spans.hpp"
 
 #include <gtest/gtest.h>
 
@@ -162,15 +163,15 @@ TEST(PointInPolyhedron, InsideOutsideAndPose) {
 TEST(ConvexHull, CanonicalWhateverThePointOrder) {
   std::mt19937_64 rng(21);
   const ConvexPolyhedron g = test::randomGrain(rng);
-  std::vector<Vec3> pts = g.vertices;
+  std::vector<Vec3> pts(g.vertices.begin(), g.vertices.end());
   const ConvexPolyhedron first = convexHull(pts);
   for (int k = 0; k < 20; ++k) {
     std::shuffle(pts.begin(), pts.end(), rng);
     const ConvexPolyhedron again = convexHull(pts);
     ASSERT_EQ(again.vertices.size(), first.vertices.size());
     for (size_t i = 0; i < first.vertices.size(); ++i) EXPECT_EQ(again.vertices[i], first.vertices[i]);
-    EXPECT_EQ(again.faceVertices, first.faceVertices);
-    EXPECT_EQ(again.faceStart, first.faceStart);
+    EXPECT_EQ(ballast::test::vec(again.faceVertices), ballast::test::vec(first.faceVertices));
+    EXPECT_EQ(ballast::test::vec(again.faceStart), ballast::test::vec(first.faceStart));
     for (size_t f = 0; f < first.planes.size(); ++f) {
       EXPECT_EQ(again.planes[f].n, first.planes[f].n);
       EXPECT_EQ(again.planes[f].d, first.planes[f].d);
@@ -206,19 +207,20 @@ TEST(PolyhedronFaceTags, KeptByFromFacesTransformedAndThePrincipalFrame) {
   for (int f = 0; f < cube.faceCount(); ++f) faces.emplace_back(cube.face(f).begin(), cube.face(f).end());
   std::vector<std::uint8_t> tags(faces.size(), kOriginalFace);
   tags[2] = kCrackFace;
-  const ConvexPolyhedron tagged = fromFaces(cube.vertices, faces, tags);
-  EXPECT_EQ(tagged.faceTags, tags);
+  const std::vector<Vec3> corners(cube.vertices.begin(), cube.vertices.end());
+  const ConvexPolyhedron tagged = fromFaces(corners, faces, tags);
+  EXPECT_EQ(ballast::test::vec(tagged.faceTags), tags);
   EXPECT_EQ(tagged.faceTag(2), kCrackFace);
   // The tags change nothing else: the same polyhedron as without them.
-  const ConvexPolyhedron plain = fromFaces(cube.vertices, faces);
+  const ConvexPolyhedron plain = fromFaces(corners, faces);
   EXPECT_TRUE(plain.faceTags.empty());
-  EXPECT_EQ(tagged.faceVertices, plain.faceVertices);
+  EXPECT_EQ(ballast::test::vec(tagged.faceVertices), ballast::test::vec(plain.faceVertices));
   EXPECT_EQ(massProperties(tagged).volume, massProperties(plain).volume);
   const Pose pose{Quat(Eigen::AngleAxisd(0.4, Vec3(1, 1, 0).normalized())), Vec3(1, 2, 3)};
-  EXPECT_EQ(transformed(tagged, pose).faceTags, tags);
-  EXPECT_EQ(toPrincipalFrame(transformed(tagged, pose)).shape.faceTags, tags);
+  EXPECT_EQ(ballast::test::vec(transformed(tagged, pose).faceTags), tags);
+  EXPECT_EQ(ballast::test::vec(toPrincipalFrame(transformed(tagged, pose)).shape.faceTags), tags);
   // A tag list of another length is refused.
-  EXPECT_THROW(fromFaces(cube.vertices, faces, std::vector<std::uint8_t>(5, kOriginalFace)), GeomError);
+  EXPECT_THROW(fromFaces(corners, faces, std::vector<std::uint8_t>(5, kOriginalFace)), GeomError);
 }
 
 TEST(FaceArea, TheLargestFaceOfABoxAndOfAPrism) {

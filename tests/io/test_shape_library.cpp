@@ -1,6 +1,7 @@
 #include "ballast/base/files.hpp"
 #include "ballast/io/shape_library.hpp"
 #include "ballast/io/yade_text.hpp"
+#include "../common/spans.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -58,9 +59,9 @@ TEST(ShapeLibraryFile, RoundTripIsExact) {
   for (size_t i = 0; i < lib.grains.size(); ++i) {
     const auto& a = lib.grains[i];
     const auto& b = back.grains[i];
-    EXPECT_EQ(a.shape.vertices, b.shape.vertices);
-    EXPECT_EQ(a.shape.faceStart, b.shape.faceStart);
-    EXPECT_EQ(a.shape.faceVertices, b.shape.faceVertices);
+    EXPECT_EQ(ballast::test::vec(a.shape.vertices), ballast::test::vec(b.shape.vertices));
+    EXPECT_EQ(ballast::test::vec(a.shape.faceStart), ballast::test::vec(b.shape.faceStart));
+    EXPECT_EQ(ballast::test::vec(a.shape.faceVertices), ballast::test::vec(b.shape.faceVertices));
     ASSERT_EQ(a.shape.faceCount(), b.shape.faceCount());
     for (int f = 0; f < a.shape.faceCount(); ++f) {
       EXPECT_EQ(a.shape.planes[f].n, b.shape.planes[f].n);

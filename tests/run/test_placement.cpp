@@ -2,6 +2,7 @@
 // same grains for the same seed, and grain k's shape independent of how many trials came before.
 #include "ballast/geom/separation.hpp"
 #include "ballast/run/placement.hpp"
+#include "../common/spans.hpp"
 
 #include <gtest/gtest.h>
 
@@ -51,7 +52,7 @@ TEST(Placement, CylinderFillIsInsideApartAndReproducible) {
   for (size_t i = 0; i < a.poses.size(); ++i) {
     EXPECT_EQ(b.poses[i].t, a.poses[i].t);
     EXPECT_EQ(b.poses[i].q.coeffs(), a.poses[i].q.coeffs());
-    EXPECT_EQ(b.shapes[i].vertices, a.shapes[i].vertices);
+    EXPECT_EQ(ballast::test::vec(b.shapes[i].vertices), ballast::test::vec(a.shapes[i].vertices));
   }
   // Grain k is shape k of the seed's library whatever the trials: a narrower region (more rejections)
   // places the same first shapes.
@@ -59,7 +60,7 @@ TEST(Placement, CylinderFillIsInsideApartAndReproducible) {
   narrow.radius = 0.06;
   const Placement c = placeGrains(narrow, {});
   ASSERT_GE(c.poses.size(), 5u);
-  for (size_t i = 0; i < 5; ++i) EXPECT_EQ(c.shapes[i].vertices, a.shapes[i].vertices);
+  for (size_t i = 0; i < 5; ++i) EXPECT_EQ(ballast::test::vec(c.shapes[i].vertices), ballast::test::vec(a.shapes[i].vertices));
 }
 
 TEST(Placement, BoxFillAvoidsTheGrainsAlreadyThere) {
@@ -84,7 +85,7 @@ TEST(Placement, LibraryGrainsAreTakenInTurnWithRandomRotations) {
   const Placement p = placeGrains(f, {});
   ASSERT_EQ(p.poses.size(), 6u);
   expectInsideAndApart(f, p);
-  for (size_t i = 0; i < 6; ++i) EXPECT_EQ(p.shapes[i].vertices, f.library[i % 2].vertices);
+  for (size_t i = 0; i < 6; ++i) EXPECT_EQ(ballast::test::vec(p.shapes[i].vertices), ballast::test::vec(f.library[i % 2].vertices));
   EXPECT_NE(p.poses[0].q.coeffs(), p.poses[2].q.coeffs());
 }
 

@@ -4,6 +4,7 @@
 #include "ballast/io/yade_text.hpp"
 #include "ballast/run/build.hpp"
 #include "ballast/run/runner.hpp"
+#include "../common/spans.hpp"
 
 #include <gtest/gtest.h>
 
@@ -245,8 +246,8 @@ TEST(Scene, ManyYadeGrainsMatchTheSerialReadingAndReportTheFirstError) {
   ASSERT_EQ(s.shapes.size(), back.size());
   for (size_t i = 0; i < back.size(); ++i) {
     const geom::PrincipalShape ps = geom::toPrincipalFrame(io::toConvexPolyhedron(back[i], file, 1e-7));
-    ASSERT_EQ(s.shapes[i].vertices, ps.shape.vertices) << i;
-    ASSERT_EQ(s.shapes[i].faceVertices, ps.shape.faceVertices) << i;
+    ASSERT_EQ(ballast::test::vec(s.shapes[i].vertices), ballast::test::vec(ps.shape.vertices)) << i;
+    ASSERT_EQ(ballast::test::vec(s.shapes[i].faceVertices), ballast::test::vec(ps.shape.faceVertices)) << i;
     ASSERT_EQ(s.grains[i].pose.t, ps.placed.t) << i;
     ASSERT_EQ(s.grains[i].pose.q.coeffs(), ps.placed.q.coeffs()) << i;
   }
@@ -256,7 +257,7 @@ TEST(Scene, ManyYadeGrainsMatchTheSerialReadingAndReportTheFirstError) {
   EXPECT_TRUE(taken.shapes.empty());
   ASSERT_EQ(moved.sim->shapes().size(), copied.sim->shapes().size());
   for (size_t i = 0; i < back.size(); ++i) {
-    ASSERT_EQ(moved.sim->shapes()[i].vertices, copied.sim->shapes()[i].vertices) << i;
+    ASSERT_EQ(ballast::test::vec(moved.sim->shapes()[i].vertices), ballast::test::vec(copied.sim->shapes()[i].vertices)) << i;
     ASSERT_EQ(moved.sim->bodies().pose[i].t, copied.sim->bodies().pose[i].t) << i;
   }
   // Two flat polyhedra (coplanar vertices), in different chunks: the first one is reported.

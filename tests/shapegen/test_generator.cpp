@@ -1,4 +1,5 @@
 #include "ballast/shapegen/generator.hpp"
+#include "../common/spans.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,9 +11,9 @@ using ballast::geom::Vec3;
 using namespace ballast::shapegen;
 
 void expectSameBits(const Grain& a, const Grain& b) {
-  EXPECT_EQ(a.shape.vertices, b.shape.vertices);
-  EXPECT_EQ(a.shape.faceVertices, b.shape.faceVertices);
-  EXPECT_EQ(a.shape.faceStart, b.shape.faceStart);
+  EXPECT_EQ(ballast::test::vec(a.shape.vertices), ballast::test::vec(b.shape.vertices));
+  EXPECT_EQ(ballast::test::vec(a.shape.faceVertices), ballast::test::vec(b.shape.faceVertices));
+  EXPECT_EQ(ballast::test::vec(a.shape.faceStart), ballast::test::vec(b.shape.faceStart));
   EXPECT_EQ(a.mass.volume, b.mass.volume);
   EXPECT_EQ(a.mass.inertia, b.mass.inertia);
   EXPECT_EQ(a.placed.q.coeffs(), b.placed.q.coeffs());
@@ -31,8 +32,8 @@ TEST(Generator, GrainDoesNotDependOnTheCount) {
 
 TEST(Generator, SeedChangesTheGrains) {
   const GeneratorParams p;
-  EXPECT_NE(generateGrain(p, 1, 0).shape.vertices, generateGrain(p, 2, 0).shape.vertices);
-  EXPECT_NE(generateGrain(p, 1, 0).shape.vertices, generateGrain(p, 1, 1).shape.vertices);
+  EXPECT_NE(ballast::test::vec(generateGrain(p, 1, 0).shape.vertices), ballast::test::vec(generateGrain(p, 2, 0).shape.vertices));
+  EXPECT_NE(ballast::test::vec(generateGrain(p, 1, 0).shape.vertices), ballast::test::vec(generateGrain(p, 1, 1).shape.vertices));
 }
 
 TEST(Generator, ScaleDrawnFromTheRanges) {
@@ -53,7 +54,7 @@ TEST(Generator, ChangingTheScaleRangeKeepsTheCell) {
   GeneratorParams p, q;
   q.scale = {Range{1, 1}, Range{2, 2}, Range{3, 3}};
   const GrainDetail a = generateGrainDetail(p, 9, 3), b = generateGrainDetail(q, 9, 3);
-  EXPECT_EQ(a.cell.cell.vertices, b.cell.cell.vertices);
+  EXPECT_EQ(ballast::test::vec(a.cell.cell.vertices), ballast::test::vec(b.cell.cell.vertices));
   EXPECT_EQ(a.rotation.coeffs(), b.rotation.coeffs());
 }
 

@@ -3,6 +3,7 @@
 // strength and not before, the energy balance with the crushing term, and the same splits on any thread
 // count and across a save and restore, and no piece thinner than the time step can carry.
 #include "support.hpp"
+#include "../common/spans.hpp"
 
 #include "ballast/solver/measures.hpp"
 
@@ -253,7 +254,7 @@ TEST(Crushing, ACutThatWouldMakeAPieceTooThinIsNotMade) {
 
   const auto whole = cutThroughCentroid(slab, {Vec3::UnitZ()}, 3e-3);  // halves 2 mm thick: refused
   ASSERT_EQ(whole.size(), 1u);
-  EXPECT_EQ(whole[0].vertices, slab.vertices);
+  EXPECT_EQ(ballast::test::vec(whole[0].vertices), ballast::test::vec(slab.vertices));
   const auto halves = cutThroughCentroid(slab, {Vec3::UnitZ()}, 1e-3);
   ASSERT_EQ(halves.size(), 2u);
   for (const auto& p : halves) EXPECT_NEAR(pieceThickness(p), 0.002, 1e-15);

@@ -11,6 +11,7 @@
 #include <cstring>
 #include <string>
 #include <type_traits>
+#include <span>
 #include <vector>
 
 namespace ballast {
@@ -24,9 +25,14 @@ class ByteWriter {
   }
   template <typename T>
     requires std::is_trivially_copyable_v<T>
-  void putVector(const std::vector<T>& v) {
+  void putVector(std::span<const T> v) {
     put<std::uint64_t>(v.size());
     append(v.data(), v.size() * sizeof(T));
+  }
+  template <typename T>
+    requires std::is_trivially_copyable_v<T>
+  void putVector(const std::vector<T>& v) {
+    putVector(std::span<const T>(v));
   }
   void putString(const std::string& s) {
     put<std::uint64_t>(s.size());

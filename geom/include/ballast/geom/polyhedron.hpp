@@ -5,6 +5,7 @@
 #include "ballast/geom/types.hpp"
 
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -29,20 +30,56 @@ struct Edge {
 inline constexpr std::uint8_t kOriginalFace = 0;
 inline constexpr std::uint8_t kCrackFace = 1;
 
+// How many of each array a shape holds.
+struct ShapeSizes {
+  int vertices = 0, faces = 0;
+  int entries = 0;  // face-vertex entries: the faces' sizes summed (twice the edges)
+  int edges = 0;
+  bool tagged = false;  // one face tag per face (else none: all original)
+};
+
+// A shape's arrays live in one heap block of their own: every grain of a big bed has its own shape, and
+// nine separate vectors cost nine allocations' headers and padding and nine vector headers a grain
+// (~300 B), and spread one grain's data over nine places in memory. The arrays are read through const
+// spans; geom's builders (fromFaces, transformed, the checkpoint reader) fill them through edit().
 struct ConvexPolyhedron {
-  std::vector<Vec3> vertices;
-  std::vector<ShapeOffset> faceStart;  // faceCount()+1 offsets into faceVertices
-  std::vector<ShapeIndex> faceVertices;  // each face counter-clockwise seen from outside
-  std::vector<Plane> planes;      // one per face, outward unit normal
-  std::vector<Edge> edges;
-  std::vector<ShapeOffset> vertexFaceStart;  // vertexCount()+1 offsets into vertexFaces
-  std::vector<ShapeIndex> vertexFaces;    // faces around each vertex, ascending
-  std::vector<ShapeIndex> faceNeighbour;  // per faceVertices entry: the face across the edge that starts there
-  Vec3 center = Vec3::Zero();        // mean of the vertices: a point well inside
-  double radius = 0.0;               // largest distance of a vertex from `center`
+  std::span<const Vec3> vertices;
+  std::span<const ShapeOffset> faceStart;     // faceCount()+1 offsets into faceVertices
+  std::span<const ShapeIndex> faceVertices;   // each face counter-clockwise seen from outside
+  std::span<const Plane> planes;              // one per face, outward unit normal
+  std::span<const Edge> edges;
+  std::span<const ShapeOffset> vertexFaceStart;  // vertexCount()+1 offsets into vertexFaces
+  std::span<const ShapeIndex> vertexFaces;       // faces around each vertex, ascending
+  std::span<const ShapeIndex> faceNeighbour;     // per faceVertices entry: the face across the edge that starts there
   // One tag per face (kOriginalFace, kCrackFace), or empty: all original. No kernel computation reads
   // it; it only travels with the faces (transformed, toPrincipalFrame, fromFaces, state_io).
-  std::vector<std::uint8_t> faceTags;
+  std::span<const std::uint8_t> faceTags;
+  Vec3 center = Vec3::Zero();  // mean of the vertices: a point well inside
+  double radius = 0.0;         // largest distance of a vertex from `center`
+
+  ConvexPolyhedron() = default;
+  // Arrays of these sizes (vertices and planes value-initialised, indices zero), to be filled by edit().
+  explicit ConvexPolyhedron(const ShapeSizes& sizes);
+  ConvexPolyhedron(const ConvexPolyhedron& other);
+  ConvexPolyhedron& operator=(const ConvexPolyhedron& other);
+  ConvexPolyhedron(ConvexPolyhedron&& other) noexcept;
+  ConvexPolyhedron& operator=(ConvexPolyhedron&& other) noexcept;
+  ~ConvexPolyhedron() = default;
+
+  // The same arrays, writable: for the code that builds a shape.
+  struct Arrays {
+    std::span<Vec3> vertices;
+    std::span<ShapeOffset> faceStart;
+    std::span<ShapeIndex> faceVertices;
+    std::span<Plane> planes;
+    std::span<Edge> edges;
+    std::span<ShapeOffset> vertexFaceStart;
+    std::span<ShapeIndex> vertexFaces;
+    std::span<ShapeIndex> faceNeighbour;
+    std::span<std::uint8_t> faceTags;
+  };
+  Arrays edit();
+  ShapeSizes sizes() const;
 
   int faceCount() const { return static_cast<int>(planes.size()); }
   int vertexCount() const { return static_cast<int>(vertices.size()); }
@@ -51,6 +88,10 @@ struct ConvexPolyhedron {
     return {faceVertices.data() + faceStart[f], static_cast<size_t>(faceStart[f + 1] - faceStart[f])};
   }
   std::uint8_t faceTag(int f) const { return faceTags.empty() ? kOriginalFace : faceTags[f]; }
+
+ private:
+  void take(ConvexPolyhedron& other) noexcept;
+  std::unique_ptr<std::byte[]> block_;
 };
 
 // Convex hull of points (CGAL inside), coplanar hull triangles merged into polygonal faces. Points

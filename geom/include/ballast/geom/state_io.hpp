@@ -13,7 +13,7 @@ namespace ballast::geom {
 void save(ByteWriter& w, const Vec3& v);
 void save(ByteWriter& w, const Quat& q);
 void save(ByteWriter& w, const Pose& p);
-void save(ByteWriter& w, const std::vector<Vec3>& v);
+void save(ByteWriter& w, std::span<const Vec3> v);
 void save(ByteWriter& w, const ConvexPolyhedron& p);
 
 Vec3 restoreVec3(ByteReader& r, const char* what);
