@@ -96,6 +96,28 @@ void faceNeighbours(const ConvexPolyhedron& p, const std::vector<Directed>& d, s
   }
 }
 
+// CGAL's hull traits with exact predicates, but the farthest point of a face's outside set chosen by a
+// floating-point comparison. Quickhull needs the point it adds to be outside the current hull (an exact
+// test decides which points are), not to be the very farthest one: a point that turns out not to be a
+// corner is removed again when a later point sees all its faces. So the hull, a unique convex set with
+// the same exact facets, does not change, while comparing two distances that differ in the last bits —
+// the vertices of one polygon face, nearly coplanar by round-off — no longer falls back to exact
+// rational arithmetic (most of the time of loading a big YADE file).
+struct HullTraits : CGAL::Convex_hull_traits_3<K, CGAL::Default, CGAL::Tag_true> {
+  struct Less_signed_distance_to_plane_3 {
+    using Plane_3 = CGAL::Convex_hull_traits_3<K, CGAL::Default, CGAL::Tag_true>::Plane_3;
+    using result_type = bool;
+    // p's signed distance below q's: the sign of ((hq - hp) x (hr - hp)) . (p - q), as CGAL defines it.
+    bool operator()(const Plane_3& h, const Point& p, const Point& q) const {
+      const double ux = h.q().x() - h.p().x(), uy = h.q().y() - h.p().y(), uz = h.q().z() - h.p().z();
+      const double vx = h.r().x() - h.p().x(), vy = h.r().y() - h.p().y(), vz = h.r().z() - h.p().z();
+      const double nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
+      return nx * (p.x() - q.x()) + ny * (p.y() - q.y()) + nz * (p.z() - q.z()) < 0.0;
+    }
+  };
+  Less_signed_distance_to_plane_3 less_signed_distance_to_plane_3_object() const { return {}; }
+};
+
 }  // namespace
 
 std::vector<ShapeIndex> faceNeighbours(const ConvexPolyhedron& p) {
@@ -177,7 +199,7 @@ ConvexPolyhedron convexHull(std::span<const Vec3> points, double relTol) {
   std::vector<std::array<std::size_t, 3>> tris;
   // The filtered traits the mesh overload would pick (exact orientation tests); the soup overload's
   // default is the plain kernel, whose rounded planes can leave the hull inconsistent.
-  using Traits = CGAL::Convex_hull_traits_3<K, CGAL::Default, CGAL::Tag_true>;
+  using Traits = HullTraits;
   using Soup = std::vector<std::array<std::size_t, 3>>;
   CGAL::convex_hull_3<std::vector<Point>::iterator, Point, std::vector<Point>, Soup, Traits>(pts.begin(), pts.end(),
                                                                                              hullPoints, tris, Traits());

@@ -3,7 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
+#include <random>
 #include <string>
 
 using namespace ballast::geom;
@@ -30,6 +33,42 @@ TEST(ConvexHull, CubeWithExtraPointsMergesCoplanarTriangles) {
   for (const Edge& e : c.edges) {
     EXPECT_NE(e.f0, e.f1);
     EXPECT_NEAR((c.vertices[e.v0] - c.vertices[e.v1]).norm(), 1.0, 1e-15);
+  }
+}
+
+// The cases where the farthest point of an outside set is a near tie (the hull's traits compare those
+// distances in floating point): a grid, whose planes hold many points at exactly equal distances, and a
+// prism far from the origin whose rotated polygon faces are coplanar only to round-off.
+TEST(ConvexHull, GridAndRoundedPrismGiveTheirExactHullsInAnyOrder) {
+  std::vector<Vec3> grid;
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 5; ++j)
+      for (int k = 0; k < 5; ++k) grid.emplace_back(0.25 * i, 0.5 * j, 0.125 * k);
+  const ConvexPolyhedron box = convexHull(grid);
+  EXPECT_EQ(box.vertexCount(), 8);
+  EXPECT_EQ(box.faceCount(), 6);
+  EXPECT_EQ(massProperties(box).volume, 1.0 * 2.0 * 0.5);
+
+  const Quat q(Eigen::AngleAxisd(0.7, Vec3(0.3, -1.0, 0.4).normalized()));
+  const Vec3 far(1.7, -2.3, 0.9);
+  std::vector<Vec3> prism;
+  constexpr int n = 12;
+  for (int i = 0; i < n; ++i)
+    for (double z : {-0.01, 0.01}) {
+      const double a = 2.0 * std::numbers::pi * i / n;
+      prism.push_back(far + q * Vec3(0.03 * std::cos(a), 0.03 * std::sin(a), z));
+    }
+  const ConvexPolyhedron h = convexHull(prism);
+  EXPECT_EQ(h.vertexCount(), 2 * n);
+  EXPECT_EQ(h.faceCount(), n + 2);  // the two polygons merged from their triangles, n quads round
+  EXPECT_NEAR(massProperties(h).volume, 0.02 * 0.5 * n * 0.03 * 0.03 * std::sin(2.0 * std::numbers::pi / n), 1e-18);
+  for (const Vec3& v : h.vertices) EXPECT_NE(std::find(prism.begin(), prism.end(), v), prism.end());
+  std::mt19937_64 rng(3);
+  for (int k = 0; k < 10; ++k) {
+    std::shuffle(prism.begin(), prism.end(), rng);
+    const ConvexPolyhedron again = convexHull(prism);
+    EXPECT_EQ(ballast::test::vec(again.vertices), ballast::test::vec(h.vertices));
+    EXPECT_EQ(ballast::test::vec(again.faceVertices), ballast::test::vec(h.faceVertices));
   }
 }
 
