@@ -39,10 +39,18 @@ struct Directed {
   int v0, v1, f;
 };
 
-// `faceOf(f)` gives face f's vertex numbers.
-template <typename FaceOf>
-std::vector<Directed> directedEdges(int faceCount, size_t entries, const FaceOf& faceOf) {
+// The sorted list, and where each vertex's edges start in it (a vertex has a handful: a short scan
+// finds an edge where a binary search over the whole list cost more).
+struct DirectedEdges {
   std::vector<Directed> d;
+  std::vector<int> start;  // vertexCount + 1 entries
+};
+
+// `faceOf(f)` gives face f's vertex numbers, each below `vertexCount`.
+template <typename FaceOf>
+DirectedEdges directedEdges(int vertexCount, int faceCount, size_t entries, const FaceOf& faceOf) {
+  DirectedEdges r;
+  std::vector<Directed>& d = r.d;
   d.reserve(entries);
   for (int f = 0; f < faceCount; ++f) {
     const auto& fv = faceOf(f);
@@ -57,26 +65,28 @@ std::vector<Directed> directedEdges(int faceCount, size_t entries, const FaceOf&
     d[n++] = d[i];
   }
   d.resize(n);
-  return d;
+  r.start.assign(static_cast<size_t>(vertexCount) + 1, 0);
+  for (const Directed& e : d) ++r.start[static_cast<size_t>(e.v0) + 1];
+  for (int v = 0; v < vertexCount; ++v) r.start[v + 1] += r.start[v];
+  return r;
 }
 
-std::vector<Directed> directedEdges(const ConvexPolyhedron& p) {
-  return directedEdges(p.faceCount(), p.faceVertices.size(), [&](int f) { return p.face(f); });
+DirectedEdges directedEdges(const ConvexPolyhedron& p) {
+  return directedEdges(p.vertexCount(), p.faceCount(), p.faceVertices.size(), [&](int f) { return p.face(f); });
 }
 
 // The face that runs v0 -> v1, or -1.
-int faceOfDirected(const std::vector<Directed>& d, int v0, int v1) {
-  const auto it = std::lower_bound(d.begin(), d.end(), std::pair{v0, v1}, [](const Directed& x, const std::pair<int, int>& k) {
-    return std::tie(x.v0, x.v1) < std::tie(k.first, k.second);
-  });
-  return it != d.end() && it->v0 == v0 && it->v1 == v1 ? it->f : -1;
+int faceOfDirected(const DirectedEdges& de, int v0, int v1) {
+  for (int k = de.start[v0]; k < de.start[v0 + 1]; ++k)
+    if (de.d[k].v1 == v1) return de.d[k].f;
+  return -1;
 }
 
 constexpr const char* kOpenEdge = "polyhedron is not closed: an edge has only one face";
 
-void buildEdges(std::span<Edge> edges, const std::vector<Directed>& d) {
+void buildEdges(std::span<Edge> edges, const DirectedEdges& d) {
   size_t k = 0;
-  for (const Directed& e : d) {
+  for (const Directed& e : d.d) {
     if (e.v0 > e.v1) continue;
     const int across = faceOfDirected(d, e.v1, e.v0);
     if (across < 0) throw GeomError(kOpenEdge);
@@ -85,7 +95,7 @@ void buildEdges(std::span<Edge> edges, const std::vector<Directed>& d) {
   }
 }
 
-void faceNeighbours(const ConvexPolyhedron& p, const std::vector<Directed>& d, std::span<ShapeIndex> across) {
+void faceNeighbours(const ConvexPolyhedron& p, const DirectedEdges& d, std::span<ShapeIndex> across) {
   for (int f = 0; f < p.faceCount(); ++f) {
     auto fv = p.face(f);
     for (size_t i = 0; i < fv.size(); ++i) {
@@ -141,9 +151,9 @@ ConvexPolyhedron fromFaces(std::vector<Vec3> vertices, const std::vector<std::ve
   if (entries > kMaxShapeEntries)
     throw GeomError("a shape has more than " + std::to_string(kMaxShapeEntries) + " face-vertex entries");
   // The edges first: their number sizes the block.
-  const std::vector<Directed> directed =
-      directedEdges(static_cast<int>(faces.size()), entries, [&](int f) -> const std::vector<int>& { return faces[f]; });
-  const int nedges = static_cast<int>(std::count_if(directed.begin(), directed.end(), [](const Directed& e) { return e.v0 < e.v1; }));
+  const DirectedEdges directed = directedEdges(static_cast<int>(vertices.size()), static_cast<int>(faces.size()), entries,
+                                               [&](int f) -> const std::vector<int>& { return faces[f]; });
+  const int nedges = static_cast<int>(std::count_if(directed.d.begin(), directed.d.end(), [](const Directed& e) { return e.v0 < e.v1; }));
   ConvexPolyhedron p({static_cast<int>(vertices.size()), static_cast<int>(faces.size()), static_cast<int>(entries), nedges,
                       !faceTags.empty()});
   const ConvexPolyhedron::Arrays a = p.edit();
@@ -217,16 +227,25 @@ ConvexPolyhedron convexHull(std::span<const Vec3> points, double relTol) {
   auto source = [&](size_t h) { return static_cast<int>(tris[h / 3][h % 3]); };
   auto target = [&](size_t h) { return static_cast<int>(tris[h / 3][(h % 3 + 1) % 3]); };
   auto next = [](size_t h) { return h - h % 3 + (h % 3 + 1) % 3; };
-  std::vector<std::array<int, 3>> directed(3 * nt);  // (source, target, halfedge), sorted
-  for (size_t h = 0; h < 3 * nt; ++h) directed[h] = {source(h), target(h), static_cast<int>(h)};
-  std::sort(directed.begin(), directed.end());
-  std::vector<size_t> opp(3 * nt);
-  for (size_t h = 0; h < 3 * nt; ++h) {
-    const std::array<int, 3> key{target(h), source(h), -1};
-    const auto it = std::lower_bound(directed.begin(), directed.end(), key);
+  // The halfedges leaving each vertex, in halfedge order (a vertex has a handful): the one across h
+  // (s -> t) is the first that leaves t for s.
+  const size_t nh = 3 * nt;
+  std::vector<int> outStart(hv.size() + 1, 0), outHalf(nh);
+  for (size_t h = 0; h < nh; ++h) ++outStart[source(h) + 1];
+  for (size_t v = 0; v < hv.size(); ++v) outStart[v + 1] += outStart[v];
+  {
+    std::vector<int> at(outStart.begin(), outStart.end() - 1);
+    for (size_t h = 0; h < nh; ++h) outHalf[at[source(h)]++] = static_cast<int>(h);
+  }
+  std::vector<size_t> opp(nh);
+  for (size_t h = 0; h < nh; ++h) {
+    const int s = source(h), t = target(h);
+    int across = -1;
+    for (int k = outStart[t]; k < outStart[t + 1] && across < 0; ++k)
+      if (target(static_cast<size_t>(outHalf[k])) == s) across = outHalf[k];
     // A flat point set comes back as one polygon's triangles, open at its rim.
-    if (it == directed.end() || (*it)[0] != key[0] || (*it)[1] != key[1]) throw GeomError("points are coplanar: no solid hull");
-    opp[h] = static_cast<size_t>((*it)[2]);
+    if (across < 0) throw GeomError("points are coplanar: no solid hull");
+    opp[h] = static_cast<size_t>(across);
   }
   std::vector<Vec3> triN(nt);
   std::vector<double> triArea(nt);
