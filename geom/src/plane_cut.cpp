@@ -81,7 +81,7 @@ std::optional<CutPiece> buildPiece(const ConvexPolyhedron& p, const Side& side, 
   planes.push_back(capPlane);
   CutPiece piece;
   try {
-    piece.shape = fromFaces(std::move(verts), faces, std::move(tags));
+    piece.shape = fromFaces(verts, faces, tags);
   } catch (const GeomError&) {
     return std::nullopt;
   }

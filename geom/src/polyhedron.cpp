@@ -136,8 +136,8 @@ std::vector<ShapeIndex> faceNeighbours(const ConvexPolyhedron& p) {
   return across;
 }
 
-ConvexPolyhedron fromFaces(std::vector<Vec3> vertices, const std::vector<std::vector<int>>& faces,
-                           std::vector<std::uint8_t> faceTags) {
+ConvexPolyhedron fromFaces(std::span<const Vec3> vertices, const std::vector<std::vector<int>>& faces,
+                           std::span<const std::uint8_t> faceTags) {
   if (!faceTags.empty() && faceTags.size() != faces.size()) throw GeomError("face tags do not match the faces in number");
   if (vertices.size() > kMaxShapeItems || faces.size() > kMaxShapeItems)
     throw GeomError("a shape has more than " + std::to_string(kMaxShapeItems) + " vertices or faces");
@@ -331,7 +331,7 @@ ConvexPolyhedron convexHull(std::span<const Vec3> points, double relTol) {
     faces.push_back(std::move(ids));
   }
   std::sort(faces.begin(), faces.end());
-  return fromFaces(std::move(verts), faces);
+  return fromFaces(verts, faces);
 }
 
 ConvexPolyhedron makeBox(const Vec3& lo, const Vec3& hi) {

@@ -2,7 +2,6 @@
 #include "ballast/geom/polyhedron.hpp"
 
 #include <algorithm>
-#include <cstring>
 #include <memory>
 #include <new>
 #include <type_traits>

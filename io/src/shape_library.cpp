@@ -248,7 +248,7 @@ Grain readGrain(Reader& r, size_t index) {
   for (int v = 0; v < nv; ++v)
     if (!used[v]) throw InputError(r.name(), vertexLines[v], grain + "vertex " + std::to_string(v) + " is on no face (is the vertex count right?)");
   try {
-    g.shape = geom::fromFaces(std::move(verts), faces);
+    g.shape = geom::fromFaces(verts, faces);
   } catch (const geom::GeomError& e) {
     throw InputError(r.name(), facesLine, std::string("the faces of grain ") + std::to_string(index) +
                                               " do not form a closed polyhedron: " + e.what());

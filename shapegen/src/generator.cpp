@@ -45,9 +45,9 @@ GrainDetail generateGrainDetail(const GeneratorParams& p, std::uint64_t seed, st
   std::vector<Vec3> verts(d.cell.cell.vertices.begin(), d.cell.cell.vertices.end());
   for (Vec3& x : verts) x = d.rotation * x.cwiseProduct(g.scale);
   const auto faces = faceLists(d.cell.cell);
-  const geom::PrincipalShape ps = geom::toPrincipalFrame(geom::fromFaces(std::move(verts), faces));
+  const geom::PrincipalShape ps = geom::toPrincipalFrame(geom::fromFaces(verts, faces));
   // Planes rebuilt from the principal-frame vertices, exactly as a library reader rebuilds them.
-  g.shape = geom::fromFaces({ps.shape.vertices.begin(), ps.shape.vertices.end()}, faces);
+  g.shape = geom::fromFaces(ps.shape.vertices, faces);
   g.mass = ps.mass;
   g.placed = ps.placed;
   return d;

@@ -320,7 +320,7 @@ VoronoiCell voronoiCellOfOrigin(const std::vector<Vec3>& nuclei, double boxSide)
       faces[f].push_back(u);
     }
   VoronoiCell result;
-  result.cell = geom::fromFaces(std::move(verts), faces);
+  result.cell = geom::fromFaces(verts, faces);
   result.faceNucleus = poly.ftag;
   return result;
 }

@@ -246,12 +246,11 @@ TEST(PolyhedronFaceTags, KeptByFromFacesTransformedAndThePrincipalFrame) {
   for (int f = 0; f < cube.faceCount(); ++f) faces.emplace_back(cube.face(f).begin(), cube.face(f).end());
   std::vector<std::uint8_t> tags(faces.size(), kOriginalFace);
   tags[2] = kCrackFace;
-  const std::vector<Vec3> corners(cube.vertices.begin(), cube.vertices.end());
-  const ConvexPolyhedron tagged = fromFaces(corners, faces, tags);
+  const ConvexPolyhedron tagged = fromFaces(cube.vertices, faces, tags);
   EXPECT_EQ(ballast::test::vec(tagged.faceTags), tags);
   EXPECT_EQ(tagged.faceTag(2), kCrackFace);
   // The tags change nothing else: the same polyhedron as without them.
-  const ConvexPolyhedron plain = fromFaces(corners, faces);
+  const ConvexPolyhedron plain = fromFaces(cube.vertices, faces);
   EXPECT_TRUE(plain.faceTags.empty());
   EXPECT_EQ(ballast::test::vec(tagged.faceVertices), ballast::test::vec(plain.faceVertices));
   EXPECT_EQ(massProperties(tagged).volume, massProperties(plain).volume);
@@ -259,7 +258,7 @@ TEST(PolyhedronFaceTags, KeptByFromFacesTransformedAndThePrincipalFrame) {
   EXPECT_EQ(ballast::test::vec(transformed(tagged, pose).faceTags), tags);
   EXPECT_EQ(ballast::test::vec(toPrincipalFrame(transformed(tagged, pose)).shape.faceTags), tags);
   // A tag list of another length is refused.
-  EXPECT_THROW(fromFaces(corners, faces, std::vector<std::uint8_t>(5, kOriginalFace)), GeomError);
+  EXPECT_THROW(fromFaces(cube.vertices, faces, std::vector<std::uint8_t>(5, kOriginalFace)), GeomError);
 }
 
 TEST(FaceArea, TheLargestFaceOfABoxAndOfAPrism) {

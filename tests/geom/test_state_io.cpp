@@ -31,8 +31,8 @@ std::vector<std::vector<int>> faceLists(const ConvexPolyhedron& p) {
   return faces;
 }
 
-ConvexPolyhedron tagged(const ConvexPolyhedron& p, std::vector<std::uint8_t> tags) {
-  return fromFaces({p.vertices.begin(), p.vertices.end()}, faceLists(p), std::move(tags));
+ConvexPolyhedron tagged(const ConvexPolyhedron& p, const std::vector<std::uint8_t>& tags) {
+  return fromFaces(p.vertices, faceLists(p), tags);
 }
 
 TEST(StateIo, ValuesComeBackBitForBit) {

@@ -9,9 +9,9 @@
 
 #include <cstdint>
 #include <cstring>
+#include <span>
 #include <string>
 #include <type_traits>
-#include <span>
 #include <vector>
 
 namespace ballast {

@@ -112,8 +112,8 @@ inline ConvexPolyhedron makeBox(const Vec3& size) { return makeBox(-0.5 * size, 
 // convex polyhedron (no hull computed). Used by the clipping path and by tests. `faceTags`, one per
 // face or empty, becomes the result's faceTags; throws GeomError when its count differs, and when there
 // are more than kMaxShapeItems vertices or faces or kMaxShapeEntries face-vertex entries.
-ConvexPolyhedron fromFaces(std::vector<Vec3> vertices, const std::vector<std::vector<int>>& faces,
-                           std::vector<std::uint8_t> faceTags = {});
+ConvexPolyhedron fromFaces(std::span<const Vec3> vertices, const std::vector<std::vector<int>>& faces,
+                           std::span<const std::uint8_t> faceTags = {});
 
 // The face across the edge that starts at each faceVertices entry (what fromFaces puts into
 // faceNeighbour); throws GeomError when an edge has no face across.
