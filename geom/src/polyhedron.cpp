@@ -136,40 +136,45 @@ std::vector<ShapeIndex> faceNeighbours(const ConvexPolyhedron& p) {
   return across;
 }
 
-ConvexPolyhedron fromFaces(std::span<const Vec3> vertices, const std::vector<std::vector<int>>& faces,
-                           std::span<const std::uint8_t> faceTags) {
-  if (!faceTags.empty() && faceTags.size() != faces.size()) throw GeomError("face tags do not match the faces in number");
-  if (vertices.size() > kMaxShapeItems || faces.size() > kMaxShapeItems)
+namespace {
+
+// fromFaces for any face storage: `faceOf(f)` gives face f's vertex numbers (a vector or a span).
+template <typename FaceOf>
+ConvexPolyhedron buildFromFaces(std::span<const Vec3> vertices, size_t faceCount, const FaceOf& faceOf,
+                                std::span<const std::uint8_t> faceTags) {
+  if (!faceTags.empty() && faceTags.size() != faceCount) throw GeomError("face tags do not match the faces in number");
+  if (vertices.size() > kMaxShapeItems || faceCount > kMaxShapeItems)
     throw GeomError("a shape has more than " + std::to_string(kMaxShapeItems) + " vertices or faces");
   size_t entries = 0;
-  for (const auto& f : faces) {
-    if (f.size() < 3) throw GeomError("a face has fewer than three vertices");
-    for (int i : f)
+  for (size_t f = 0; f < faceCount; ++f) {
+    const auto& fv = faceOf(static_cast<int>(f));
+    if (fv.size() < 3) throw GeomError("a face has fewer than three vertices");
+    for (int i : fv)
       if (i < 0 || i >= static_cast<int>(vertices.size())) throw GeomError("a face refers to a vertex that does not exist");
-    entries += f.size();
+    entries += fv.size();
   }
   if (entries > kMaxShapeEntries)
     throw GeomError("a shape has more than " + std::to_string(kMaxShapeEntries) + " face-vertex entries");
   // The edges first: their number sizes the block.
-  const DirectedEdges directed = directedEdges(static_cast<int>(vertices.size()), static_cast<int>(faces.size()), entries,
-                                               [&](int f) -> const std::vector<int>& { return faces[f]; });
+  const DirectedEdges directed = directedEdges(static_cast<int>(vertices.size()), static_cast<int>(faceCount), entries, faceOf);
   const int nedges = static_cast<int>(std::count_if(directed.d.begin(), directed.d.end(), [](const Directed& e) { return e.v0 < e.v1; }));
-  ConvexPolyhedron p({static_cast<int>(vertices.size()), static_cast<int>(faces.size()), static_cast<int>(entries), nedges,
+  ConvexPolyhedron p({static_cast<int>(vertices.size()), static_cast<int>(faceCount), static_cast<int>(entries), nedges,
                       !faceTags.empty()});
   const ConvexPolyhedron::Arrays a = p.edit();
   std::copy(vertices.begin(), vertices.end(), a.vertices.begin());
   size_t k = 0;
-  for (size_t f = 0; f < faces.size(); ++f) {
+  for (size_t f = 0; f < faceCount; ++f) {
+    const auto& fv = faceOf(static_cast<int>(f));
     a.faceStart[f] = static_cast<ShapeOffset>(k);
-    for (int i : faces[f]) a.faceVertices[k++] = static_cast<ShapeIndex>(i);
+    for (int i : fv) a.faceVertices[k++] = static_cast<ShapeIndex>(i);
     a.faceStart[f + 1] = static_cast<ShapeOffset>(k);
-    Vec3 n = newellNormal(p.vertices, faces[f]);
+    Vec3 n = newellNormal(p.vertices, fv);
     const double len = n.norm();
     if (!(len > 0.0)) throw GeomError("a face has zero area");
     n /= len;
     double d = 0.0;
-    for (int i : faces[f]) d += n.dot(p.vertices[i]);
-    a.planes[f] = {n, d / static_cast<double>(faces[f].size())};
+    for (int i : fv) d += n.dot(p.vertices[i]);
+    a.planes[f] = {n, d / static_cast<double>(fv.size())};
   }
   buildEdges(a.edges, directed);
   faceNeighbours(p, directed, a.faceNeighbour);
@@ -187,6 +192,29 @@ ConvexPolyhedron fromFaces(std::span<const Vec3> vertices, const std::vector<std
   return p;
 }
 
+}  // namespace
+
+ConvexPolyhedron fromFaces(std::span<const Vec3> vertices, const std::vector<std::vector<int>>& faces,
+                           std::span<const std::uint8_t> faceTags) {
+  return buildFromFaces(vertices, faces.size(), [&](int f) -> const std::vector<int>& { return faces[f]; }, faceTags);
+}
+
+namespace {
+
+// convexHull's working arrays, kept by each thread from one hull to the next: loading a big YADE file
+// makes a hull per grain, and ~150 small allocations each were a tenth of the load.
+struct HullScratch {
+  std::vector<Point> pts, hullPoints;
+  std::vector<std::array<std::size_t, 3>> tris;
+  std::vector<Vec3> hv, triN, verts;
+  std::vector<double> triArea;
+  std::vector<int> outStart, outHalf, target, at, order, faceOf, loopStart, loopEnd, loopVertices, faceCountOfVertex,
+      corners, newId, faceStart, faceVertices, faceOrder;
+  std::vector<size_t> opp, stack;
+};
+
+}  // namespace
+
 ConvexPolyhedron convexHull(std::span<const Vec3> points, double relTol) {
   if (points.size() < 4) throw GeomError("convex hull needs at least four points");
   Vec3 lo = points[0], hi = points[0];
@@ -199,14 +227,17 @@ ConvexPolyhedron convexHull(std::span<const Vec3> points, double relTol) {
   if (!(extent > 0.0)) throw GeomError("convex hull of coincident points");
   const double tol = relTol * extent;
 
-  std::vector<Point> pts;
-  pts.reserve(points.size());
+  thread_local HullScratch w;
+  std::vector<Point>& pts = w.pts;
+  pts.clear();
   for (const Vec3& x : points) pts.emplace_back(x.x(), x.y(), x.z());
   // The hull as a triangle soup, not a Surface_mesh: the mesh's copy builds a hash map node per
   // halfedge, which was most of loading a big YADE file. The result below does not depend on the
   // triangles' order or numbering (canonical numbering at the end).
-  std::vector<Point> hullPoints;
-  std::vector<std::array<std::size_t, 3>> tris;
+  std::vector<Point>& hullPoints = w.hullPoints;
+  std::vector<std::array<std::size_t, 3>>& tris = w.tris;
+  hullPoints.clear();
+  tris.clear();
   // The filtered traits the mesh overload would pick (exact orientation tests); the soup overload's
   // default is the plain kernel, whose rounded planes can leave the hull inconsistent.
   using Traits = HullTraits;
@@ -215,7 +246,8 @@ ConvexPolyhedron convexHull(std::span<const Vec3> points, double relTol) {
                                                                                              hullPoints, tris, Traits());
   const size_t nt = tris.size();
   if (nt < 4) throw GeomError("points are coplanar: no solid hull");
-  std::vector<Vec3> hv(hullPoints.size());
+  std::vector<Vec3>& hv = w.hv;
+  hv.resize(hullPoints.size());
   for (size_t v = 0; v < hullPoints.size(); ++v) hv[v] = Vec3(hullPoints[v].x(), hullPoints[v].y(), hullPoints[v].z());
   // Outward, counter-clockwise triangles: the soup of a four-point hull (a tetrahedron made directly)
   // can come back turned inside out.
@@ -225,30 +257,37 @@ ConvexPolyhedron convexHull(std::span<const Vec3> points, double relTol) {
     for (auto& t : tris) std::swap(t[1], t[2]);
   // Halfedge 3t + i runs from corner i of triangle t to corner i + 1; opp[h] is the halfedge across.
   auto source = [&](size_t h) { return static_cast<int>(tris[h / 3][h % 3]); };
-  auto target = [&](size_t h) { return static_cast<int>(tris[h / 3][(h % 3 + 1) % 3]); };
   auto next = [](size_t h) { return h - h % 3 + (h % 3 + 1) % 3; };
   // The halfedges leaving each vertex, in halfedge order (a vertex has a handful): the one across h
   // (s -> t) is the first that leaves t for s.
   const size_t nh = 3 * nt;
-  std::vector<int> outStart(hv.size() + 1, 0), outHalf(nh);
+  std::vector<int>& outStart = w.outStart;
+  std::vector<int>& outHalf = w.outHalf;
+  std::vector<int>& target = w.target;
+  outStart.assign(hv.size() + 1, 0);
+  outHalf.resize(nh);
+  target.resize(nh);
+  for (size_t t = 0; t < nt; ++t)
+    for (size_t i = 0; i < 3; ++i) target[3 * t + i] = static_cast<int>(tris[t][(i + 1) % 3]);
   for (size_t h = 0; h < nh; ++h) ++outStart[source(h) + 1];
   for (size_t v = 0; v < hv.size(); ++v) outStart[v + 1] += outStart[v];
-  {
-    std::vector<int> at(outStart.begin(), outStart.end() - 1);
-    for (size_t h = 0; h < nh; ++h) outHalf[at[source(h)]++] = static_cast<int>(h);
-  }
-  std::vector<size_t> opp(nh);
+  w.at.assign(outStart.begin(), outStart.end() - 1);
+  for (size_t h = 0; h < nh; ++h) outHalf[w.at[source(h)]++] = static_cast<int>(h);
+  std::vector<size_t>& opp = w.opp;
+  opp.resize(nh);
   for (size_t h = 0; h < nh; ++h) {
-    const int s = source(h), t = target(h);
+    const int s = source(h), t = target[h];
     int across = -1;
     for (int k = outStart[t]; k < outStart[t + 1] && across < 0; ++k)
-      if (target(static_cast<size_t>(outHalf[k])) == s) across = outHalf[k];
+      if (target[outHalf[k]] == s) across = outHalf[k];
     // A flat point set comes back as one polygon's triangles, open at its rim.
     if (across < 0) throw GeomError("points are coplanar: no solid hull");
     opp[h] = static_cast<size_t>(across);
   }
-  std::vector<Vec3> triN(nt);
-  std::vector<double> triArea(nt);
+  std::vector<Vec3>& triN = w.triN;
+  std::vector<double>& triArea = w.triArea;
+  triN.resize(nt);
+  triArea.resize(nt);
   for (size_t t = 0; t < nt; ++t) {
     const Vec3& p0 = hv[tris[t][0]];
     const Vec3& p1 = hv[tris[t][1]];
@@ -259,12 +298,15 @@ ConvexPolyhedron convexHull(std::span<const Vec3> points, double relTol) {
   }
   // Grow each face from the largest unassigned triangle (the most reliable plane) over adjacent
   // triangles whose corners lie in its plane; growing over adjacency keeps each face one convex region.
-  std::vector<int> order(nt);
+  // Ties in area go to the lower triangle (the order a stable sort gives, without its buffer).
+  std::vector<int>& order = w.order;
+  order.resize(nt);
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return triArea[x] > triArea[y]; });
-  std::vector<int> faceOf(nt, -1);
+  std::sort(order.begin(), order.end(), [&](int x, int y) { return triArea[x] > triArea[y] || (triArea[x] == triArea[y] && x < y); });
+  std::vector<int>& faceOf = w.faceOf;
+  faceOf.assign(nt, -1);
   int nfaces = 0;
-  std::vector<size_t> stack;
+  std::vector<size_t>& stack = w.stack;
   for (int seed : order) {
     if (faceOf[seed] >= 0) continue;
     const Vec3 n = triN[seed];
@@ -288,50 +330,78 @@ ConvexPolyhedron convexHull(std::span<const Vec3> points, double relTol) {
   }
   if (nfaces < 4) throw GeomError("points are (nearly) coplanar: no solid hull");
   // Each face's boundary loop from the halfedges whose opposite triangle belongs to another face; walking
-  // the same halfedges from both sides keeps neighbouring faces consistent.
-  std::vector<std::vector<int>> loops(nfaces);
+  // the same halfedges from both sides keeps neighbouring faces consistent. The loops go one after the
+  // other into loopVertices: face f's is [loopStart[f], loopEnd[f]).
   auto faceOfHalfedge = [&](size_t h) { return faceOf[h / 3]; };
+  std::vector<int>& loopStart = w.loopStart;  // -1: not walked yet
+  std::vector<int>& loopEnd = w.loopEnd;
+  std::vector<int>& loopVertices = w.loopVertices;
+  loopStart.assign(static_cast<size_t>(nfaces), -1);
+  loopEnd.assign(static_cast<size_t>(nfaces), -1);
+  loopVertices.clear();
   for (size_t h0 = 0; h0 < 3 * nt; ++h0) {
     const int f = faceOfHalfedge(h0);
-    if (faceOfHalfedge(opp[h0]) == f || !loops[f].empty()) continue;
+    if (faceOfHalfedge(opp[h0]) == f || loopStart[f] >= 0) continue;
+    loopStart[f] = static_cast<int>(loopVertices.size());
     size_t h = h0;
     for (size_t guard = 0; guard <= 3 * nt; ++guard) {
-      loops[f].push_back(source(h));
+      loopVertices.push_back(source(h));
       size_t nx = next(h);
       while (faceOfHalfedge(opp[nx]) == f) nx = next(opp[nx]);
       h = nx;
       if (h == h0) break;
     }
+    loopEnd[f] = static_cast<int>(loopVertices.size());
   }
   // Keep true corners only (on three or more faces); points along an edge or inside a face go.
-  std::vector<int> faceCountOfVertex(hv.size(), 0);
-  for (const auto& l : loops)
-    for (int v : l) ++faceCountOfVertex[v];
+  std::vector<int>& faceCountOfVertex = w.faceCountOfVertex;
+  faceCountOfVertex.assign(hv.size(), 0);
+  for (int v : loopVertices) ++faceCountOfVertex[v];
   // Canonical numbering (vertices sorted by coordinates, faces by their vertices) so the result does
   // not depend on the hull code's internal order.
-  std::vector<int> corners;
+  std::vector<int>& corners = w.corners;
+  corners.clear();
   for (size_t v = 0; v < hv.size(); ++v)
     if (faceCountOfVertex[v] >= 3) corners.push_back(static_cast<int>(v));
   std::sort(corners.begin(), corners.end(), [&](int x, int y) {
     return std::lexicographical_compare(hv[x].data(), hv[x].data() + 3, hv[y].data(), hv[y].data() + 3);
   });
-  std::vector<int> newId(hv.size(), -1);
-  std::vector<Vec3> verts;
+  std::vector<int>& newId = w.newId;
+  std::vector<Vec3>& verts = w.verts;
+  newId.assign(hv.size(), -1);
+  verts.clear();
   for (int v : corners) {
     newId[v] = static_cast<int>(verts.size());
     verts.push_back(hv[v]);
   }
-  std::vector<std::vector<int>> faces;
-  for (const auto& l : loops) {
-    std::vector<int> ids;
-    for (int v : l)
-      if (newId[v] >= 0) ids.push_back(newId[v]);
-    if (ids.size() < 3) throw GeomError("hull face lost its corners: points too close to coplanar");
-    std::rotate(ids.begin(), std::min_element(ids.begin(), ids.end()), ids.end());
-    faces.push_back(std::move(ids));
+  // Each face's corners in the new numbering, from its smallest, face by face (face f from faceStart[f]).
+  std::vector<int>& faceStart = w.faceStart;
+  std::vector<int>& faceVertices = w.faceVertices;
+  faceStart.assign(1, 0);
+  faceVertices.clear();
+  for (int f = 0; f < nfaces; ++f) {
+    const int begin = std::max(loopStart[f], 0), end = std::max(loopEnd[f], 0);  // none: no corners, refused below
+    const size_t first = faceVertices.size();
+    for (int i = begin; i < end; ++i)
+      if (newId[loopVertices[i]] >= 0) faceVertices.push_back(newId[loopVertices[i]]);
+    if (faceVertices.size() - first < 3) throw GeomError("hull face lost its corners: points too close to coplanar");
+    std::rotate(faceVertices.begin() + static_cast<std::ptrdiff_t>(first),
+                std::min_element(faceVertices.begin() + static_cast<std::ptrdiff_t>(first), faceVertices.end()),
+                faceVertices.end());
+    faceStart.push_back(static_cast<int>(faceVertices.size()));
   }
-  std::sort(faces.begin(), faces.end());
-  return fromFaces(verts, faces);
+  auto face = [&](int f) {
+    return std::span<const int>(faceVertices.data() + faceStart[f], static_cast<size_t>(faceStart[f + 1] - faceStart[f]));
+  };
+  // Faces in lexicographic order of their vertex lists (no two are equal).
+  std::vector<int>& faceOrder = w.faceOrder;
+  faceOrder.resize(static_cast<size_t>(nfaces));
+  std::iota(faceOrder.begin(), faceOrder.end(), 0);
+  std::sort(faceOrder.begin(), faceOrder.end(), [&](int x, int y) {
+    const auto a = face(x), b = face(y);
+    return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end());
+  });
+  return buildFromFaces(verts, static_cast<size_t>(nfaces), [&](int f) { return face(faceOrder[f]); }, {});
 }
 
 ConvexPolyhedron makeBox(const Vec3& lo, const Vec3& hi) {

@@ -37,14 +37,19 @@ void splitLines(YadeRecords& r) {
 }
 
 // Whitespace-separated tokens of one line (the characters operator>> skips in the C locale), into `t`.
+// A plain test per character: string_view::find_first_of searched the set with memchr for every one.
+constexpr bool isSpace(char c) { return c == ' ' || (c >= '\t' && c <= '\r'); }
+
 void tokens(std::string_view line, std::vector<std::string_view>& t) {
-  constexpr std::string_view space = " \t\n\v\f\r";
   t.clear();
-  size_t pos = line.find_first_not_of(space);
-  while (pos != std::string_view::npos) {
-    const size_t end = line.find_first_of(space, pos);
-    t.push_back(line.substr(pos, end == std::string_view::npos ? std::string_view::npos : end - pos));
-    pos = end == std::string_view::npos ? end : line.find_first_not_of(space, end);
+  size_t pos = 0;
+  const size_t n = line.size();
+  while (true) {
+    while (pos < n && isSpace(line[pos])) ++pos;
+    if (pos == n) break;
+    const size_t begin = pos;
+    while (pos < n && !isSpace(line[pos])) ++pos;
+    t.push_back(line.substr(begin, pos - begin));
   }
 }
 
@@ -64,6 +69,9 @@ constexpr long maxVertices = 100000, maxFaces = 200000;
 // a map (the common case, a well-formed file; the map finds the offending face for the message).
 bool edgesClose(const YadePolyhedron& p) {
   std::vector<std::uint64_t> keys;
+  size_t entries = 0;
+  for (const auto& face : p.faces) entries += face.size();
+  keys.reserve(entries);
   for (const auto& face : p.faces)
     for (size_t i = 0; i < face.size(); ++i)
       keys.push_back(static_cast<std::uint64_t>(face[i]) << 32 | static_cast<std::uint32_t>(face[(i + 1) % face.size()]));
@@ -75,9 +83,10 @@ bool edgesClose(const YadePolyhedron& p) {
 }
 
 void checkSurface(const YadePolyhedron& p, const std::string& name) {
-  const std::string poly = "polyhedron " + std::to_string(p.id) + " (header line " + std::to_string(p.line) + "): ";
-  std::map<std::pair<int, int>, size_t> directed;  // (from, to) -> face
+  // Built when a message needs it (a string per polyhedron was a cost of loading a big file).
+  auto poly = [&] { return "polyhedron " + std::to_string(p.id) + " (header line " + std::to_string(p.line) + "): "; };
   if (!edgesClose(p)) {  // some edge is wrong: find the first, as the messages name it
+    std::map<std::pair<int, int>, size_t> directed;  // (from, to) -> face
     for (size_t f = 0; f < p.faces.size(); ++f) {
       const auto& face = p.faces[f];
       for (size_t i = 0; i < face.size(); ++i) {
@@ -85,7 +94,7 @@ void checkSurface(const YadePolyhedron& p, const std::string& name) {
         const auto [it, fresh] = directed.emplace(std::make_pair(a, b), f);
         if (!fresh)
           throw InputError(name, p.faceLines[f],
-                           poly + "this face and the face on line " + std::to_string(p.faceLines[it->second]) +
+                           poly() + "this face and the face on line " + std::to_string(p.faceLines[it->second]) +
                                " both run edge " + std::to_string(a) + "->" + std::to_string(b) +
                                " the same way: faces must be listed all counter-clockwise (or all clockwise) and "
                                "each edge shared by two faces");
@@ -94,7 +103,7 @@ void checkSurface(const YadePolyhedron& p, const std::string& name) {
     for (const auto& [edge, f] : directed)
       if (!directed.count({edge.second, edge.first}))
         throw InputError(name, p.faceLines[f],
-                         poly + "edge " + std::to_string(edge.first) + "-" + std::to_string(edge.second) +
+                         poly() + "edge " + std::to_string(edge.first) + "-" + std::to_string(edge.second) +
                              " of this face is on no other face: the faces do not close the polyhedron (is the face "
                              "count in the header right?)");
   }
@@ -104,7 +113,7 @@ void checkSurface(const YadePolyhedron& p, const std::string& name) {
   for (size_t k = 0; k < used.size(); ++k)
     if (!used[k])
       throw InputError(name, p.vertexLines[k],
-                       poly + "vertex " + std::to_string(k) + " is on no face (is the vertex count in the header right?)");
+                       poly() + "vertex " + std::to_string(k) + " is on no face (is the vertex count in the header right?)");
 }
 
 }  // namespace
@@ -162,6 +171,7 @@ YadePolyhedron parseYadeRecord(const YadeRecords& r, size_t index) {
                          "): expected " + std::to_string(n) + " " + what + ", found " + std::to_string(found));
   };
   std::vector<std::string_view> t;
+  t.reserve(8);  // a vertex row's three numbers, most faces' vertices
   size_t next = rec.header + 1;
   // Reserved for the rows that are there, not for what a wrong count in the header says.
   const size_t rows = r.rows.size() - next;
@@ -240,12 +250,12 @@ YadeRecords readYadeRecords(const std::string& path) {
 std::vector<YadePolyhedron> readYadeText(const std::string& path) { return parseAll(readYadeRecords(path)); }
 
 geom::ConvexPolyhedron toConvexPolyhedron(const YadePolyhedron& p, const std::string& file, double mergeTolerance) {
-  const std::string poly = "polyhedron " + std::to_string(p.id);
+  auto poly = [&] { return "polyhedron " + std::to_string(p.id); };  // for messages only
   geom::ConvexPolyhedron hull;
   try {
     hull = geom::convexHull(p.vertices, mergeTolerance);
   } catch (const geom::GeomError& e) {
-    throw InputError(file, p.line, poly + " is not a solid: " + e.what());
+    throw InputError(file, p.line, poly() + " is not a solid: " + e.what());
   }
   // How far a point lies inside the hull (<= 0 on or outside its boundary).
   auto depth = [&](const geom::Vec3& x) {
@@ -266,7 +276,7 @@ geom::ConvexPolyhedron toConvexPolyhedron(const YadePolyhedron& p, const std::st
     const double d = depth(p.vertices[k]);
     if (d > tol)
       throw InputError(file, k < p.vertexLines.size() ? p.vertexLines[k] : p.line,
-                       poly + ": vertex " + std::to_string(k) + " lies " + number(d) +
+                       poly() + ": vertex " + std::to_string(k) + " lies " + number(d) +
                            " inside the convex hull of the vertices: the grain is not convex (a grain is the convex "
                            "hull of its vertices)");
   }
@@ -280,7 +290,7 @@ geom::ConvexPolyhedron toConvexPolyhedron(const YadePolyhedron& p, const std::st
     const double d = depth(c);
     if (d > tol)
       throw InputError(file, f < p.faceLines.size() ? p.faceLines[f] : p.line,
-                       poly + ": the face is not on the convex hull of the vertices (its centre lies " + number(d) +
+                       poly() + ": the face is not on the convex hull of the vertices (its centre lies " + number(d) +
                            " inside): the grain is not convex, or the face is not flat or lists the wrong vertices");
   }
   return hull;

@@ -45,6 +45,25 @@ TEST(YadeText, ParsesPolyhedraAndComments) {
   EXPECT_NEAR(geom::massProperties(t).volume, 1.0 / 6.0, 1e-15);
 }
 
+// Numbers are separated by any of the characters operator>> skips (space, \t \n \v \f \r), as YADE's
+// Python reader and hand-edited files have them; anything else inside a row is an error.
+TEST(YadeText, AnyCWhitespaceSeparatesNumbers) {
+  const std::string spaced =
+      "7\t4 \v4\r\n"
+      "  0 0\t\t0\r\n1\f0 0\n0 1 0 \n0 0 1\t\n"
+      "0 2 1\n\t0 1 3\n0 3\v2\n1 2 3\r\n";
+  const auto p = io::parseYadeText(spaced, "in.txt");
+  const auto q = io::parseYadeText(kTetra, "in.txt");
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0].id, 7);
+  EXPECT_EQ(p[0].vertices, q[0].vertices);
+  EXPECT_EQ(p[0].faces, q[0].faces);
+  EXPECT_EQ(p[0].line, 1);
+  EXPECT_EQ(p[0].faceLines, (std::vector<int>{6, 7, 8, 9}));
+  EXPECT_EQ(errorOf("7 4 4\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n0 2 1\n0 1 3\n0 3,2 1\n1 2 3\n"),
+            "in.txt:8: expected vertex indices, got '3,2' (face 3 of 4 of polyhedron 7, header line 1)");
+}
+
 // The records can be parsed in any order (the scene parses them on all cores): the scan reads only the
 // headers, and each record gives what the whole-file parse gives for it.
 TEST(YadeText, ScanListsRecordsAndDefersAHeaderError) {
