@@ -52,13 +52,15 @@ inline std::vector<solver::Material> bedMaterials() {
   return {{"ballast", kn, kn / 1e5, 0.6, 2600}, {"steel", 10 * kn, kn / 1e4, 0.4, 7800}};
 }
 
-// The bed built in memory: tile by tile, the packing's grains in file order.
-inline std::unique_ptr<solver::Simulation> bedScene(int tiles, int threads) {
+// The bed built in memory: tile by tile, the packing's grains in file order. Each grain has its own copy
+// of its shape, as a YADE file of the bed gives; with `sharedShapes` the tiles share the packing's 241
+// (a diagnostic: what the per-grain cost owes to the bed's memory footprint).
+inline std::unique_ptr<solver::Simulation> bedScene(int tiles, int threads, bool sharedShapes = false) {
   const Packing& p = packing();
   const size_t n = p.shapes.size() * static_cast<size_t>(tiles) * tiles;
   std::vector<geom::ConvexPolyhedron> shapes;
-  shapes.reserve(n);
-  for (int k = 0; k < tiles * tiles; ++k) shapes.insert(shapes.end(), p.shapes.begin(), p.shapes.end());
+  shapes.reserve(sharedShapes ? p.shapes.size() : n);
+  for (int k = 0; k < (sharedShapes ? 1 : tiles * tiles); ++k) shapes.insert(shapes.end(), p.shapes.begin(), p.shapes.end());
   auto sim = std::make_unique<solver::Simulation>(std::move(shapes), bedMaterials(), bedOptions(threads));
   addBedWalls(*sim, tiles);
   sim->reserveGrains(static_cast<int>(n));  // as the scene builder does
@@ -67,7 +69,7 @@ inline std::unique_ptr<solver::Simulation> bedScene(int tiles, int threads) {
     for (int j = 0; j < tiles; ++j)
       for (size_t g = 0; g < p.shapes.size(); ++g) {
         solver::GrainSpec s;
-        s.shape = shape++;
+        s.shape = sharedShapes ? static_cast<int>(g) : shape++;
         s.pose = p.poses[g];
         s.pose.t += tileOffset(i, j, tiles);
         sim->addGrain(s);

@@ -12,6 +12,8 @@
 
 #include <chrono>
 #include <ctime>
+#include <memory>
+#include <string>
 
 namespace {
 
@@ -78,6 +80,45 @@ BENCHMARK(BM_Bed)->ArgNames({"tiles", "threads"})->Args({1, 2})->Iterations(3000
 BENCHMARK(BM_Bed)->ArgNames({"tiles", "threads"})->Args({20, 1})->Iterations(20)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Bed)->ArgNames({"tiles", "threads"})->Args({10, 1})->Iterations(60)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Bed)->ArgNames({"tiles", "threads"})->Args({1, 1})->Iterations(2000)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// What the bed's per-grain cost owes to its memory footprint, as a ratio measured in one process (the
+// host's speed moves by up to 2x between processes): the box, the bed with a shape per grain (as a YADE
+// file gives) and the same bed with the tiles sharing the box's 241 shapes, stepped in turns (200 steps
+// of the box, 6 of a bed: similar times), the first step of each turn not counted (it refills the caches
+// the others emptied).
+void BM_BedSideBySide(benchmark::State& state) {
+  const int tiles = static_cast<int>(state.range(0));
+  constexpr int kTurn[3] = {200, 6, 6};
+  std::unique_ptr<solver::Simulation> sims[3] = {bench::bedScene(1, 1), bench::bedScene(tiles, 1),
+                                                  bench::bedScene(tiles, 1, true)};
+  double cpu[3] = {0, 0, 0}, grainSteps[3] = {0, 0, 0}, narrow[3] = {0, 0, 0}, contacts[3] = {0, 0, 0};
+  for (auto& s : sims)
+    for (int i = 0; i < 6; ++i) s->step();  // the first step and the warm-up, as BM_Bed
+  for (auto _ : state) {
+    for (int k = 0; k < 3; ++k) {
+      solver::Simulation& s = *sims[k];
+      s.step();
+      const double c0 = processCpuSeconds();
+      for (int i = 1; i < kTurn[k]; ++i) {
+        s.step();
+        narrow[k] += s.detectionStats().narrowSeconds;
+        contacts[k] += static_cast<double>(s.contacts().size());
+      }
+      cpu[k] += processCpuSeconds() - c0;
+      grainSteps[k] += (kTurn[k] - 1) * s.measures().grains;
+    }
+  }
+  const char* name[3] = {"box", "own", "shared"};
+  for (int k = 0; k < 3; ++k) {
+    state.counters[std::string(name[k]) + "_cpu_us_per_grain_step"] = 1e6 * cpu[k] / grainSteps[k];
+    state.counters[std::string(name[k]) + "_narrow_us_per_contact"] = 1e6 * narrow[k] / contacts[k];
+  }
+  state.counters["own_over_box"] = (cpu[1] / grainSteps[1]) / (cpu[0] / grainSteps[0]);
+  state.counters["shared_over_box"] = (cpu[2] / grainSteps[2]) / (cpu[0] / grainSteps[0]);
+  state.counters["peak_rss_MB"] = bench::peakRssBytes() / 1e6;
+}
+BENCHMARK(BM_BedSideBySide)->ArgName("tiles")->Arg(10)->Iterations(12)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_BedSideBySide)->ArgName("tiles")->Arg(20)->Iterations(4)->Unit(benchmark::kSecond)->UseRealTime();
 
 }  // namespace
 
