@@ -1,2 +1,2 @@
 add_executable(bench_geom bench_geom.cpp)
-target_link_libraries(bench_geom PRIVATE ballast::geom benchmark::benchmark)
+target_link_libraries(bench_geom PRIVATE ballast::geom ballast::base benchmark::benchmark)

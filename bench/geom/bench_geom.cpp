@@ -2,9 +2,12 @@
 // dual intersection, full separation test, and rejection by a cached witness.
 #include "ballast/geom/intersection.hpp"
 #include "ballast/geom/separation.hpp"
+#include "ballast/base/worker_pool.hpp"
 #include "../../tests/geom/test_shapes.hpp"
 
 #include <benchmark/benchmark.h>
+
+#include <chrono>
 
 using namespace ballast::geom;
 
@@ -94,5 +97,41 @@ void BM_SeparationCachedWitness(benchmark::State& state) {
 BENCHMARK(BM_SeparationCachedWitness);
 
 }  // namespace
+
+// A control for the two-thread efficiency of the solver (goal 5): independent intersections, each
+// worker with its own workspace and output, nothing shared but the read-only pairs, on one thread and on
+// two (the solver's worker pool, chunks of 8) in turns in one process. What this machine gives a
+// compute-bound parallel loop, against which the solver's step efficiency is read.
+void BM_ThreadsControl(benchmark::State& state) {
+  const auto pairs = makePairs(256, 0.5e-3, 1);
+  constexpr int kRounds = 40;  // 10 240 intersections a turn, ~15-30 ms
+  ballast::WorkerPool pool(2);
+  IntersectWorkspace ws[2];
+  Intersection out[2];
+  double sink = 0.0, wall[2] = {0, 0};
+  auto work = [&](int begin, int end, int worker) {
+    for (int i = begin; i < end; ++i) {
+      const Pair& p = pairs[i & 255];
+      intersect(p.a, p.pa, p.b, p.pb, out[worker], ws[worker], {});
+    }
+    if (worker == 0) sink += out[0].volume;
+  };
+  using Clock = std::chrono::steady_clock;
+  work(0, 256, 0);
+  pool.forChunks(256, 8, work);
+  for (auto _ : state) {
+    const auto t0 = Clock::now();
+    work(0, 256 * kRounds, 0);
+    const auto t1 = Clock::now();
+    pool.forChunks(256 * kRounds, 8, work);
+    const auto t2 = Clock::now();
+    wall[0] += std::chrono::duration<double>(t1 - t0).count();
+    wall[1] += std::chrono::duration<double>(t2 - t1).count();
+  }
+  benchmark::DoNotOptimize(sink);
+  state.counters["speedup"] = wall[0] / wall[1];
+  state.counters["efficiency"] = wall[0] / (2 * wall[1]);
+}
+BENCHMARK(BM_ThreadsControl)->Iterations(100)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 BENCHMARK_MAIN();

@@ -8,6 +8,9 @@
 // the largest bed is registered first (run one bed per process with --benchmark_filter to be sure).
 #include "../common/bed.hpp"
 
+#include "ballast/base/worker_pool.hpp"
+#include "ballast/geom/intersection.hpp"
+
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -119,6 +122,87 @@ void BM_BedSideBySide(benchmark::State& state) {
 }
 BENCHMARK(BM_BedSideBySide)->ArgName("tiles")->Arg(10)->Iterations(12)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK(BM_BedSideBySide)->ArgName("tiles")->Arg(20)->Iterations(4)->Unit(benchmark::kSecond)->UseRealTime();
+
+// Goal 5's two-thread efficiency, measured the same way: the same bed on one thread and on two, stepped
+// in turns in one process (tiles 1: 200 steps a turn, the bed: 6), the first step of each turn not
+// counted, wall time. Efficiency = (one-thread time) / (2 x two-thread time). Each turn is followed by a
+// control in the same way: the box's touching pairs intersected again and again, independently (a
+// workspace per thread, nothing shared but the read-only shapes), on one thread and on two through a
+// worker pool: what this VM gives a compute-bound loop in the same minutes, which moves (0.8-1.0).
+void BM_ThreadsSideBySide(benchmark::State& state) {
+  const int tiles = static_cast<int>(state.range(0));
+  const int turn = tiles == 1 ? 200 : 6;
+  std::unique_ptr<solver::Simulation> sims[2] = {bench::bedScene(tiles, 1), bench::bedScene(tiles, 2)};
+  double wall[2] = {0, 0};
+  // Where the time goes, per step: the pipeline's broad phase (serial), narrow phase (its parallel
+  // pairs and serial lists), walls, and the solver's stages.
+  solver::StageTimes stages[2];
+  double broad[2] = {0, 0}, narrow[2] = {0, 0}, walls[2] = {0, 0};
+  for (auto& s : sims)
+    for (int i = 0; i < 6; ++i) s->step();
+  const std::unique_ptr<solver::Simulation> box = bench::bedScene(1, 1);
+  for (int i = 0; i < 6; ++i) box->step();
+  const std::vector<contact::ContactGeometry> pairs(box->contacts().begin(), box->contacts().end());
+  WorkerPool pool(2);
+  geom::IntersectWorkspace ws[2];
+  geom::Intersection out[2];
+  double sink = 0.0, control[2] = {0, 0};
+  const int controlItems = 40 * static_cast<int>(pairs.size());
+  auto intersectSome = [&](int begin, int end, int worker) {
+    const solver::Bodies& b = box->bodies();
+    for (int i = begin; i < end; ++i) {
+      const contact::ContactGeometry& c = pairs[static_cast<size_t>(i) % pairs.size()];
+      geom::intersect(box->shapes()[b.shape[c.a]], b.pose[c.a], box->shapes()[b.shape[c.b]], b.pose[c.b], out[worker],
+                      ws[worker], {});
+    }
+    sink += worker == 0 ? out[0].volume : 0.0;
+  };
+  auto runControl = [&] {
+    const auto t0 = Clock::now();
+    intersectSome(0, controlItems, 0);
+    const auto t1 = Clock::now();
+    pool.forChunks(controlItems, 8, intersectSome);
+    const auto t2 = Clock::now();
+    control[0] += std::chrono::duration<double>(t1 - t0).count();
+    control[1] += std::chrono::duration<double>(t2 - t1).count();
+  };
+  for (auto _ : state) {
+    for (int k = 0; k < 2; ++k) {
+      solver::Simulation& s = *sims[k];
+      s.step();
+      const auto t0 = Clock::now();
+      for (int i = 1; i < turn; ++i) {
+        s.step();
+        stages[k] += s.lastTimes();
+        const auto& st = s.detectionStats();
+        broad[k] += st.broadSeconds, narrow[k] += st.narrowSeconds, walls[k] += st.wallSeconds;
+      }
+      wall[k] += seconds(t0);
+      runControl();
+    }
+  }
+  benchmark::DoNotOptimize(sink);
+  const double steps = static_cast<double>(state.iterations()) * (turn - 1);
+  const double grains = sims[0]->measures().grains;
+  state.counters["grains"] = grains;
+  state.counters["t1_us_per_grain_step"] = 1e6 * wall[0] / steps / grains;
+  state.counters["t2_us_per_grain_step"] = 1e6 * wall[1] / steps / grains;
+  state.counters["speedup"] = wall[0] / wall[1];
+  for (int k = 0; k < 2; ++k) {
+    const std::string t = k == 0 ? "t1_" : "t2_";
+    auto us = [&](double x) { return 1e6 * x / steps; };
+    state.counters[t + "broad_us"] = us(broad[k]);
+    state.counters[t + "narrow_us"] = us(narrow[k]);
+    state.counters[t + "walls_us"] = us(walls[k]);
+    for (solver::Stage st : {solver::Stage::Histories, solver::Stage::Forces, solver::Stage::Accumulate, solver::Stage::Integrate})
+      state.counters[t + solver::stageName(st) + "_us"] = us(stages[k][st]);
+  }
+  state.counters["efficiency"] = wall[0] / (2 * wall[1]);
+  state.counters["control_efficiency"] = control[0] / (2 * control[1]);
+  state.counters["efficiency_over_control"] = (wall[0] / (2 * wall[1])) / (control[0] / (2 * control[1]));
+}
+BENCHMARK(BM_ThreadsSideBySide)->ArgName("tiles")->Arg(1)->Iterations(40)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_ThreadsSideBySide)->ArgName("tiles")->Arg(10)->Iterations(12)->Unit(benchmark::kSecond)->UseRealTime();
 
 }  // namespace
 

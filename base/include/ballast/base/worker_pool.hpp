@@ -27,7 +27,10 @@ class WorkerPool {
 
   // fn(begin, end, worker) over [0, n) in chunks of `chunk` items, each chunk exactly once, on
   // whichever thread claims it (worker 0 is the caller's thread); returns when all have finished.
-  // A job of one chunk runs on the caller alone.
+  // A job of one chunk runs on the caller alone. Each thread first claims chunks from its own
+  // contiguous share (worker w: the w-th of size() equal parts, in order), then from the others' shares:
+  // the same items go to the same thread from one region and one step to the next while no thread is
+  // held up, so their data stay in that core's cache, and a held-up thread's share is taken by the rest.
   template <class F>
   void forChunks(int n, int chunk, F&& fn) {
     if (n <= 0) return;
@@ -51,13 +54,21 @@ class WorkerPool {
     std::atomic<void*> context{nullptr};
     std::atomic<int> n{0}, chunk{1}, chunks{0};
   };
+  // Where a thread's share stands: region number << 32 | its next chunk. One cache line each, so
+  // that a thread claiming from its own share does not disturb the others'.
+  struct alignas(64) Cursor {
+    std::atomic<std::uint64_t> at{0};
+  };
   void dispatch(Task task, void* context, int n, int chunk);
   void runChunks(int worker);
+  bool runShare(std::uint32_t region, const Region& r, int share, int worker);
   void workerLoop(int worker);
 
   std::vector<std::thread> threads_;
   Region regions_[2];
-  std::atomic<std::uint64_t> claim_{0};        // region number << 32 | next chunk to claim
+  std::vector<Cursor> cursors_;                // one per thread's share
+  std::uint32_t lastRegion_ = 0;               // the caller's count of regions
+  std::atomic<std::uint32_t> region_{0};       // the region under way (0: none yet)
   std::atomic<int> finished_{0};               // chunks of the current region done
   std::atomic<std::uint32_t> generation_{0};   // bumped per region, wakes sleeping workers
   std::atomic<bool> stop_{false};
