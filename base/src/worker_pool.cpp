@@ -56,7 +56,7 @@ int shareBegin(int w, int chunks, int shares) {
 }  // namespace
 
 void WorkerPool::dispatch(Task task, void* context, int n, int chunk) {
-  const std::uint32_t region = ++lastRegion_;
+  const std::uint32_t region = region_.load(std::memory_order_relaxed) + 1;
   Region& r = regions_[region & 1u];
   const int chunks = (n + chunk - 1) / chunk;
   r.task.store(task, std::memory_order_relaxed);

@@ -67,8 +67,7 @@ class WorkerPool {
   std::vector<std::thread> threads_;
   Region regions_[2];
   std::vector<Cursor> cursors_;                // one per thread's share
-  std::uint32_t lastRegion_ = 0;               // the caller's count of regions
-  std::atomic<std::uint32_t> region_{0};       // the region under way (0: none yet)
+  std::atomic<std::uint32_t> region_{0};       // the region under way (0: none yet); only the caller writes it
   std::atomic<int> finished_{0};               // chunks of the current region done
   std::atomic<std::uint32_t> generation_{0};   // bumped per region, wakes sleeping workers
   std::atomic<bool> stop_{false};
