@@ -333,15 +333,15 @@ ConvexPolyhedron convexHull(std::span<const Vec3> points, double relTol) {
   // the same halfedges from both sides keeps neighbouring faces consistent. The loops go one after the
   // other into loopVertices: face f's is [loopStart[f], loopEnd[f]).
   auto faceOfHalfedge = [&](size_t h) { return faceOf[h / 3]; };
-  std::vector<int>& loopStart = w.loopStart;  // -1: not walked yet
-  std::vector<int>& loopEnd = w.loopEnd;
+  std::vector<int>& loopStart = w.loopStart;
+  std::vector<int>& loopEnd = w.loopEnd;  // 0: not walked yet (a walked loop ends after its start)
   std::vector<int>& loopVertices = w.loopVertices;
-  loopStart.assign(static_cast<size_t>(nfaces), -1);
-  loopEnd.assign(static_cast<size_t>(nfaces), -1);
+  loopStart.assign(static_cast<size_t>(nfaces), 0);
+  loopEnd.assign(static_cast<size_t>(nfaces), 0);
   loopVertices.clear();
   for (size_t h0 = 0; h0 < 3 * nt; ++h0) {
     const int f = faceOfHalfedge(h0);
-    if (faceOfHalfedge(opp[h0]) == f || loopStart[f] >= 0) continue;
+    if (faceOfHalfedge(opp[h0]) == f || loopEnd[f] > 0) continue;
     loopStart[f] = static_cast<int>(loopVertices.size());
     size_t h = h0;
     for (size_t guard = 0; guard <= 3 * nt; ++guard) {
@@ -380,9 +380,8 @@ ConvexPolyhedron convexHull(std::span<const Vec3> points, double relTol) {
   faceStart.assign(1, 0);
   faceVertices.clear();
   for (int f = 0; f < nfaces; ++f) {
-    const int begin = std::max(loopStart[f], 0), end = std::max(loopEnd[f], 0);  // none: no corners, refused below
     const size_t first = faceVertices.size();
-    for (int i = begin; i < end; ++i)
+    for (int i = loopStart[f]; i < loopEnd[f]; ++i)  // a face with no loop has no corners: refused below
       if (newId[loopVertices[i]] >= 0) faceVertices.push_back(newId[loopVertices[i]]);
     if (faceVertices.size() - first < 3) throw GeomError("hull face lost its corners: points too close to coplanar");
     std::rotate(faceVertices.begin() + static_cast<std::ptrdiff_t>(first),
