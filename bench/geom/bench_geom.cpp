@@ -4,10 +4,9 @@
 #include "ballast/geom/separation.hpp"
 #include "ballast/base/worker_pool.hpp"
 #include "../../tests/geom/test_shapes.hpp"
+#include "../common/thread_turn.hpp"
 
 #include <benchmark/benchmark.h>
-
-#include <chrono>
 
 using namespace ballast::geom;
 
@@ -116,18 +115,9 @@ void BM_ThreadsControl(benchmark::State& state) {
     }
     if (worker == 0) sink += out[0].volume;
   };
-  using Clock = std::chrono::steady_clock;
   work(0, 256, 0);
   pool.forChunks(256, 8, work);
-  for (auto _ : state) {
-    const auto t0 = Clock::now();
-    work(0, 256 * kRounds, 0);
-    const auto t1 = Clock::now();
-    pool.forChunks(256 * kRounds, 8, work);
-    const auto t2 = Clock::now();
-    wall[0] += std::chrono::duration<double>(t1 - t0).count();
-    wall[1] += std::chrono::duration<double>(t2 - t1).count();
-  }
+  for (auto _ : state) ballast::bench::timeOneThenTwoThreads(pool, 256 * kRounds, work, wall);
   benchmark::DoNotOptimize(sink);
   state.counters["speedup"] = wall[0] / wall[1];
   state.counters["efficiency"] = wall[0] / (2 * wall[1]);

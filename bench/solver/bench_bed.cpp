@@ -7,6 +7,7 @@
 // The peak RSS is the process's: it is the bed's own only for the first benchmark a process runs, so
 // the largest bed is registered first (run one bed per process with --benchmark_filter to be sure).
 #include "../common/bed.hpp"
+#include "../common/thread_turn.hpp"
 
 #include "ballast/base/worker_pool.hpp"
 #include "ballast/geom/intersection.hpp"
@@ -155,16 +156,7 @@ void BM_ThreadsSideBySide(benchmark::State& state) {
       geom::intersect(box->shapes()[b.shape[c.a]], b.pose[c.a], box->shapes()[b.shape[c.b]], b.pose[c.b], out[worker],
                       ws[worker], {});
     }
-    sink += worker == 0 ? out[0].volume : 0.0;
-  };
-  auto runControl = [&] {
-    const auto t0 = Clock::now();
-    intersectSome(0, controlItems, 0);
-    const auto t1 = Clock::now();
-    pool.forChunks(controlItems, 8, intersectSome);
-    const auto t2 = Clock::now();
-    control[0] += std::chrono::duration<double>(t1 - t0).count();
-    control[1] += std::chrono::duration<double>(t2 - t1).count();
+    if (worker == 0) sink += out[0].volume;  // the caller's thread only: the other's would race
   };
   for (auto _ : state) {
     for (int k = 0; k < 2; ++k) {
@@ -178,7 +170,7 @@ void BM_ThreadsSideBySide(benchmark::State& state) {
         broad[k] += st.broadSeconds, narrow[k] += st.narrowSeconds, walls[k] += st.wallSeconds;
       }
       wall[k] += seconds(t0);
-      runControl();
+      bench::timeOneThenTwoThreads(pool, controlItems, intersectSome, control);
     }
   }
   benchmark::DoNotOptimize(sink);

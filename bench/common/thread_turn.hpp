@@ -1,0 +1,25 @@
+// The compute-bound control of the two-thread benchmarks (issue 16, goal 5): the same work on the
+// caller alone, then through a worker pool, timed back to back, so that the two times see the same host.
+#pragma once
+
+#include "ballast/base/worker_pool.hpp"
+
+#include <chrono>
+
+namespace ballast::bench {
+
+// work(begin, end, worker) over [0, items): once on the caller, then on `pool` in chunks of 8; adds the
+// two wall times (s) to seconds[0] and seconds[1].
+template <class F>
+void timeOneThenTwoThreads(WorkerPool& pool, int items, F& work, double seconds[2]) {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  work(0, items, 0);
+  const auto t1 = Clock::now();
+  pool.forChunks(items, 8, work);
+  const auto t2 = Clock::now();
+  seconds[0] += std::chrono::duration<double>(t1 - t0).count();
+  seconds[1] += std::chrono::duration<double>(t2 - t1).count();
+}
+
+}  // namespace ballast::bench
