@@ -13,21 +13,66 @@
 namespace ballast::geom {
 namespace detail {
 
-// Volume and centroid of the workspace polyhedron (faces in ws buffers `cur`), by a fan of tetrahedra
-// from the mean of its vertices.
-static void volumeCentroid(const IntersectWorkspace& ws, int cur, double& volume, Vec3& centroid) {
+// The two forms an intersection is finished from, read through one interface: the clip's buffers, and
+// the canonical form of an accepted structure (its solved vertices in ws.canonPos, their planes in
+// ws.vertexLabels), read in place rather than copied into the buffers first.
+struct ClipView {
+  const IntersectWorkspace& ws;
+  int cur;
+  int vertexCount() const { return static_cast<int>(ws.live.size()); }
+  int vertexId(int i) const { return ws.live[i]; }
+  const Vec3& pos(int v) const { return ws.pos[v]; }
+  int faceCount() const { return static_cast<int>(ws.faceStart[cur].size()) - 1; }
+  int faceBegin(int f) const { return ws.faceStart[cur][f]; }
+  int faceEnd(int f) const { return ws.faceStart[cur][f + 1]; }
+  int vertex(int k) const { return ws.faceVerts[cur][k]; }
+  FaceSource source(int f) const { return ws.faceSource[cur][f]; }
+  int origin(int f) const { return ws.faceOrigin[cur][f]; }
+  bool acrossB(int /*f*/, int k) const { return ws.edgeNeighbour[cur][k] == FaceSource::B; }
+};
+
+struct StructureView {
+  const IntersectionStructure& s;
+  const IntersectWorkspace& ws;
+  static constexpr int kB = IntersectionStructure::kMaxPlanes;
+  int vertexCount() const { return s.vertexCount; }
+  int vertexId(int i) const { return i; }
+  const Vec3& pos(int v) const { return ws.canonPos[v]; }
+  int faceCount() const { return s.faceCount; }
+  int faceBegin(int f) const { return s.faceStart[f]; }
+  int faceEnd(int f) const { return s.faceStart[f + 1]; }
+  int vertex(int k) const { return s.faceVertex[k]; }
+  FaceSource source(int f) const { return s.faceLabel[f] >= kB ? FaceSource::B : FaceSource::A; }
+  int origin(int f) const { return s.faceLabel[f] >= kB ? s.faceLabel[f] - kB : s.faceLabel[f]; }
+  // The face across the edge that starts at entry k: the plane both its ends lie on besides face f's.
+  bool acrossB(int f, int k) const {
+    const int label = s.faceLabel[f];
+    const int x = s.faceVertex[k], y = s.faceVertex[k + 1 < faceEnd(f) ? k + 1 : faceBegin(f)];
+    const std::uint8_t* lx = &ws.vertexLabels[3 * x];
+    const std::uint8_t* ly = &ws.vertexLabels[3 * y];
+    int across = label;
+    for (int i = 0; i < 3; ++i)
+      if (lx[i] != label && (lx[i] == ly[0] || lx[i] == ly[1] || lx[i] == ly[2])) across = lx[i];
+    return across >= kB;
+  }
+};
+
+// Volume and centroid of the viewed polyhedron (A-local), by a fan of tetrahedra from the mean of its
+// vertices.
+template <class View>
+void volumeCentroid(const View& w, double& volume, Vec3& centroid) {
+  const int nv = w.vertexCount();
   Vec3 ref = Vec3::Zero();
-  for (int v : ws.live) ref += ws.pos[v];
-  ref /= static_cast<double>(ws.live.size());
+  for (int i = 0; i < nv; ++i) ref += w.pos(w.vertexId(i));
+  ref /= static_cast<double>(nv);
   double vol6 = 0.0;
   Vec3 first = Vec3::Zero();
-  const auto& fs = ws.faceStart[cur];
-  const auto& fv = ws.faceVerts[cur];
-  for (size_t f = 0; f + 1 < fs.size(); ++f) {
-    const Vec3 a = ws.pos[fv[fs[f]]] - ref;
-    for (int k = fs[f] + 1; k + 1 < fs[f + 1]; ++k) {
-      const Vec3 b = ws.pos[fv[k]] - ref;
-      const Vec3 c = ws.pos[fv[k + 1]] - ref;
+  for (int f = 0; f < w.faceCount(); ++f) {
+    const int s = w.faceBegin(f), e = w.faceEnd(f);
+    const Vec3 a = w.pos(w.vertex(s)) - ref;
+    for (int k = s + 1; k + 1 < e; ++k) {
+      const Vec3 b = w.pos(w.vertex(k)) - ref;
+      const Vec3 c = w.pos(w.vertex(k + 1)) - ref;
       const double v6 = a.dot(b.cross(c));
       vol6 += v6;
       first += v6 * (a + b + c);
@@ -37,8 +82,9 @@ static void volumeCentroid(const IntersectWorkspace& ws, int cur, double& volume
   centroid = vol6 > 0.0 ? Vec3(ref + first / (4.0 * vol6)) : ref;
 }
 
-void finishIntersection(IntersectWorkspace& ws, int cur, const ConvexPolyhedron& a, const Pose& pa,
-                        const ConvexPolyhedron& b, const Pose& pb, bool polyhedron, Intersection& out) {
+template <class View>
+void finish(const View& w, IntersectWorkspace& ws, const ConvexPolyhedron& a, const Pose& pa,
+            const ConvexPolyhedron& b, const Pose& pb, bool polyhedron, Intersection& out) {
   out.volume = 0.0;
   out.normal = Vec3::Zero();
   out.normalSource = NormalSource::None;
@@ -50,52 +96,51 @@ void finishIntersection(IntersectWorkspace& ws, int cur, const ConvexPolyhedron&
   out.faceSource.clear();
   out.faceOrigin.clear();
   out.boundary.clear();
-  const int nf = static_cast<int>(ws.faceStart[cur].size()) - 1;
+  const int nf = w.faceCount();
   if (nf < 4) return;
   double volume = 0.0;
   Vec3 centroid;
-  volumeCentroid(ws, cur, volume, centroid);
+  volumeCentroid(w, volume, centroid);
   if (!(volume > 0.0)) return;
   out.volume = volume;
   out.centroid = pa.apply(centroid);
 
-  const auto& fs = ws.faceStart[cur];
-  const auto& fv = ws.faceVerts[cur];
   if (polyhedron) {
     // Compact vertex ids and copy the polyhedron out in world coordinates.
-    ws.remap.resize(ws.pos.size());
-    for (int v : ws.live) {
-      ws.remap[v] = static_cast<int>(out.vertices.size());
-      out.vertices.push_back(pa.apply(ws.pos[v]));
+    const int nv = w.vertexCount();
+    ws.remap.resize(static_cast<size_t>(std::max(nv, static_cast<int>(ws.pos.size()))));
+    for (int i = 0; i < nv; ++i) {
+      ws.remap[w.vertexId(i)] = static_cast<int>(out.vertices.size());
+      out.vertices.push_back(pa.apply(w.pos(w.vertexId(i))));
     }
     out.faceStart.push_back(0);
     for (int f = 0; f < nf; ++f) {
-      for (int k = fs[f]; k < fs[f + 1]; ++k) out.faceVertices.push_back(ws.remap[fv[k]]);
+      for (int k = w.faceBegin(f); k < w.faceEnd(f); ++k) out.faceVertices.push_back(ws.remap[w.vertex(k)]);
       out.faceStart.push_back(static_cast<int>(out.faceVertices.size()));
-      out.faceSource.push_back(ws.faceSource[cur][f]);
-      out.faceOrigin.push_back(ws.faceOrigin[cur][f]);
+      out.faceSource.push_back(w.source(f));
+      out.faceOrigin.push_back(w.origin(f));
     }
   }
   // A-faces: boundary segments where the face across is a B-face, and the area vector of all A-faces
   // (it points from A into B and orients the normal).
-  const auto& nbr = ws.edgeNeighbour[cur];
   Vec3 areaA = Vec3::Zero();
   double areaAll = 0.0;
   int facesA = 0, facesB = 0, lastA = -1, lastB = -1;
   Vec3 areaLastA = Vec3::Zero(), areaLastB = Vec3::Zero();
   for (int f = 0; f < nf; ++f) {
-    const int s = fs[f], e = fs[f + 1];
+    const int s = w.faceBegin(f), e = w.faceEnd(f);
     Vec3 area = Vec3::Zero();
-    const Vec3& p0 = ws.pos[fv[s]];
-    for (int k = s + 1; k + 1 < e; ++k) area += (ws.pos[fv[k]] - p0).cross(ws.pos[fv[k + 1]] - p0);
+    const Vec3& p0 = w.pos(w.vertex(s));
+    for (int k = s + 1; k + 1 < e; ++k) area += (w.pos(w.vertex(k)) - p0).cross(w.pos(w.vertex(k + 1)) - p0);
     areaAll += area.norm();
-    if (ws.faceSource[cur][f] == FaceSource::B) ++facesB, lastB = f, areaLastB = area;
-    if (ws.faceSource[cur][f] != FaceSource::A) continue;
+    const FaceSource src = w.source(f);
+    if (src == FaceSource::B) ++facesB, lastB = f, areaLastB = area;
+    if (src != FaceSource::A) continue;
     ++facesA, lastA = f, areaLastA = area;
     areaA += area;
     for (int k = s; k < e; ++k)
-      if (nbr[k] == FaceSource::B)
-        out.boundary.push_back({pa.apply(ws.pos[fv[k]]), pa.apply(ws.pos[fv[k + 1 < e ? k + 1 : s]])});
+      if (w.acrossB(f, k))
+        out.boundary.push_back({pa.apply(w.pos(w.vertex(k))), pa.apply(w.pos(w.vertex(k + 1 < e ? k + 1 : s)))});
   }
   chooseNormal(out, pa.rotate(areaA), areaAll, pa.apply(a.center), pb.apply(b.center));
   // A's faces projected on the contact plane: the overlap's growth per unit approach (areaA is twice
@@ -105,7 +150,17 @@ void finishIntersection(IntersectWorkspace& ws, int cur, const ConvexPolyhedron&
   const int cap = facesB == 1 ? lastB : (facesA == 1 ? lastA : -1);
   const Vec3& capArea = facesB == 1 ? areaLastB : areaLastA;
   if (cap >= 0 && capArea.norm() > 0.0)
-    out.capDepth = std::max(0.0, (ws.pos[fv[fs[cap]]] - centroid).dot(capArea) / capArea.norm());
+    out.capDepth = std::max(0.0, (w.pos(w.vertex(w.faceBegin(cap))) - centroid).dot(capArea) / capArea.norm());
+}
+
+void finishIntersection(IntersectWorkspace& ws, int cur, const ConvexPolyhedron& a, const Pose& pa,
+                        const ConvexPolyhedron& b, const Pose& pb, bool polyhedron, Intersection& out) {
+  finish(ClipView{ws, cur}, ws, a, pa, b, pb, polyhedron, out);
+}
+
+void finishStructure(const IntersectionStructure& s, IntersectWorkspace& ws, const ConvexPolyhedron& a,
+                     const Pose& pa, const ConvexPolyhedron& b, const Pose& pb, bool polyhedron, Intersection& out) {
+  finish(StructureView{s, ws}, ws, a, pa, b, pb, polyhedron, out);
 }
 
 void chooseNormal(Intersection& out, const Vec3& areaA, double areaScale, const Vec3& centerA,
@@ -417,9 +472,8 @@ void intersectClip(const ConvexPolyhedron& a, const Pose& pa, const ConvexPolyhe
   const Pose rel = relativePose(pa, pb);
   detail::reachablePlanes(a, b, rel, ws);
   if (cache && !cache->empty() && detail::solveStructure(*cache, a, b, rel, ws)) {
-    detail::loadStructure(*cache, ws);
     ++ws.structureReused;
-    detail::finishIntersection(ws, 0, a, pa, b, pb, polyhedron, out);
+    detail::finishStructure(*cache, ws, a, pa, b, pb, polyhedron, out);
     return;
   }
   int cur = clipAll(a, b, ws);
@@ -427,9 +481,8 @@ void intersectClip(const ConvexPolyhedron& a, const Pose& pa, const ConvexPolyhe
     ws.faceStart[0].assign(1, 0);
     cur = 0;
   } else if (detail::captureStructure(ws, cur, ws.fresh) && detail::solveStructure(ws.fresh, a, b, rel, ws)) {
-    detail::loadStructure(ws.fresh, ws);
     if (cache) *cache = ws.fresh;
-    detail::finishIntersection(ws, 0, a, pa, b, pb, polyhedron, out);
+    detail::finishStructure(ws.fresh, ws, a, pa, b, pb, polyhedron, out);
     return;
   }
   if (cache) cache->clear();

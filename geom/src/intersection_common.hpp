@@ -28,8 +28,9 @@ bool captureStructure(IntersectWorkspace& ws, int cur, IntersectionStructure& s)
 bool solveStructure(const IntersectionStructure& s, const ConvexPolyhedron& a, const ConvexPolyhedron& b,
                     const Pose& rel, IntersectWorkspace& ws);
 
-// Puts the accepted structure and its solved vertices into buffers 0 for finishIntersection.
-void loadStructure(const IntersectionStructure& s, IntersectWorkspace& ws);
+// finishIntersection for an accepted structure `s`, read in place: its vertices as solveStructure left them.
+void finishStructure(const IntersectionStructure& s, IntersectWorkspace& ws, const ConvexPolyhedron& a,
+                     const Pose& pa, const ConvexPolyhedron& b, const Pose& pb, bool polyhedron, Intersection& out);
 
 void intersectDual(const ConvexPolyhedron& a, const Pose& pa, const ConvexPolyhedron& b, const Pose& pb,
                    Intersection& out, IntersectWorkspace& ws, const IntersectOptions& options);

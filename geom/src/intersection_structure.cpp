@@ -248,37 +248,4 @@ bool solveStructure(const IntersectionStructure& s, const ConvexPolyhedron& a, c
   return area.dot(n0) > 0.0;
 }
 
-void loadStructure(const IntersectionStructure& s, IntersectWorkspace& ws) {
-  const int nv = s.vertexCount, nf = s.faceCount;
-  ws.pos.assign(ws.canonPos.begin(), ws.canonPos.begin() + nv);
-  ws.live.resize(nv);
-  for (int v = 0; v < nv; ++v) ws.live[v] = v;
-  auto& fs = ws.faceStart[0];
-  auto& fv = ws.faceVerts[0];
-  auto& nb = ws.edgeNeighbour[0];
-  ws.faceSource[0].resize(nf);
-  ws.faceOrigin[0].resize(nf);
-  fs.resize(nf + 1);
-  fv.resize(s.faceStart[nf]);
-  nb.resize(s.faceStart[nf]);
-  for (int f = 0; f <= nf; ++f) fs[f] = s.faceStart[f];
-  for (int f = 0; f < nf; ++f) {
-    const int label = s.faceLabel[f];
-    ws.faceSource[0][f] = isB(label) ? FaceSource::B : FaceSource::A;
-    ws.faceOrigin[0][f] = isB(label) ? label - S::kMaxPlanes : label;
-    const int start = s.faceStart[f], end = s.faceStart[f + 1];
-    for (int k = start; k < end; ++k) {
-      const int x = s.faceVertex[k], y = s.faceVertex[k + 1 < end ? k + 1 : start];
-      fv[k] = x;
-      // The face across edge x-y: the plane both ends share besides this face's.
-      const std::uint8_t* lx = &ws.vertexLabels[3 * x];
-      const std::uint8_t* ly = &ws.vertexLabels[3 * y];
-      int across = label;
-      for (int i = 0; i < 3; ++i)
-        if (lx[i] != label && (lx[i] == ly[0] || lx[i] == ly[1] || lx[i] == ly[2])) across = lx[i];
-      nb[k] = isB(across) ? FaceSource::B : FaceSource::A;
-    }
-  }
-}
-
 }  // namespace ballast::geom::detail
