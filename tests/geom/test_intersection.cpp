@@ -4,12 +4,15 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <new>
+#include <random>
 #include <utility>
 #include <vector>
 
@@ -435,6 +438,65 @@ TEST(IntersectionStructure, DegenerateContactsAreClippedEveryTime) {
   for (int k = 0; k < 2; ++k) intersect(c, Pose{}, c, Pose{Quat::Identity(), Vec3(0.3, 0.2, 0.9)}, in, ws, cached);
   EXPECT_NEAR(in.volume, 0.7 * 0.8 * 0.1, 1e-15);
   EXPECT_EQ(ws.structureReused, 1);
+}
+
+TEST(PlaneFit, NormalAndEigenvaluesMatchAnIterativeSolver) {
+  // Closed loops of segments: flat to curved (out-of-plane scatter from 1e-9 to 1 of the size), round to
+  // thin (100 to 1: eigenvalues 1e4 apart), anywhere and turned any way; against Eigen's iterative (QL)
+  // solver of the same scatter.
+  std::mt19937_64 rng(2024);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  double worstAngle = 0.0, worstValue = 0.0, worstScaled = 0.0;
+  for (int k = 0; k < 3000; ++k) {
+    const double bend = std::pow(10.0, -9.0 * (k % 10) / 9.0), stretch = std::pow(10.0, 2.0 * (k % 7) / 6.0);
+    const Quat q = Quat(Eigen::AngleAxisd(3.0 * u(rng), Vec3(u(rng), u(rng), u(rng)).normalized()));
+    const Vec3 at(10 * u(rng), 10 * u(rng), 10 * u(rng));
+    const int n = 3 + k % 9;
+    std::vector<Vec3> loop;
+    for (int i = 0; i < n; ++i) {
+      const double t = 2.0 * M_PI * (i + 0.3 * u(rng)) / n;
+      loop.push_back(at + q * Vec3(stretch * std::cos(t), std::sin(t), bend * u(rng)));
+    }
+    std::vector<Segment> segs;
+    for (int i = 0; i < n; ++i) segs.push_back({loop[i], loop[(i + 1) % n]});
+    const PlaneFit f = fitPlane(segs);
+    ASSERT_TRUE(f.ok);
+    // The same scatter, summed plainly.
+    double w = 0.0;
+    Vec3 first = Vec3::Zero();
+    Mat3 second = Mat3::Zero();
+    for (const Segment& s : segs) {
+      const double len = (s.q - s.p).norm();
+      const Vec3 m = 0.5 * (s.p + s.q) - segs[0].p, d = s.q - s.p;
+      w += len, first += len * m;
+      second += len * (m * m.transpose() + d * d.transpose() / 12.0);
+    }
+    const Vec3 mean = first / w;
+    const Eigen::SelfAdjointEigenSolver<Mat3> es(second - w * mean * mean.transpose());
+    const Vec3 ev = es.eigenvalues();
+    const double gap = (ev(1) - ev(0)) / ev(2);
+    ASSERT_GT(gap, 1e-5) << k;
+    // The angle between the lines, from the cross product: acos near 1 cannot resolve below 1e-8.
+    const double ang = f.normal.cross(es.eigenvectors().col(0)).norm();
+    worstAngle = std::max(worstAngle, ang);
+    worstScaled = std::max(worstScaled, ang * gap);  // either solver's error bound: round-off / gap
+    for (int i = 0; i < 3; ++i) worstValue = std::max(worstValue, std::abs(f.eigenvalues(i) - ev(i)) / ev(2));
+  }
+  EXPECT_LT(worstAngle, 1e-11);
+  EXPECT_LT(worstScaled, 1e-15);
+  EXPECT_LT(worstValue, 1e-12);
+  // A double smallest eigenvalue (a long bar with an equal cross in y and z): every normal across the
+  // bar fits as well; one of them, finite and unit.
+  const std::vector<Segment> cross = {{Vec3(-2, 0, 0), Vec3(2, 0, 0)}, {Vec3(0, -0.5, 0), Vec3(0, 0.5, 0)},
+                                      {Vec3(0, 0, -0.5), Vec3(0, 0, 0.5)}};
+  const PlaneFit c = fitPlane(cross);
+  ASSERT_TRUE(c.ok);
+  EXPECT_NEAR(c.normal.norm(), 1.0, 1e-15);
+  EXPECT_LT(std::abs(c.normal.x()), 1e-12);
+  // A double root of the characteristic polynomial is found to the square root of the round-off.
+  EXPECT_NEAR(c.eigenvalues(0), c.eigenvalues(1), 1e-7 * c.eigenvalues(2));
+  std::printf("plane fit vs the iterative solver: worst normal %.3g rad (times the spectral gap %.3g), worst "
+              "eigenvalue %.3g of the largest\n", worstAngle, worstScaled, worstValue);
 }
 
 TEST(PlaneFit, SegmentsWeightedByLength) {

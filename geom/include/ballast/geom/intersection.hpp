@@ -153,7 +153,7 @@ struct PlaneFit {
   bool ok = false;      // false when the segments have no length or do not define a unique plane
   Vec3 point = Vec3::Zero();
   Vec3 normal = Vec3::Zero();
-  Vec3 eigenvalues = Vec3::Zero();  // of the length-weighted scatter matrix, ascending
+  Vec3 eigenvalues = Vec3::Zero();  // of the length-weighted scatter matrix, ascending (a double one to ~1e-8)
 };
 PlaneFit fitPlane(std::span<const Segment> segments);
 
