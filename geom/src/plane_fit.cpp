@@ -8,8 +8,8 @@ namespace {
 
 // The eigenvector of the smallest eigenvalue of a symmetric positive semi-definite 3x3 matrix, and its
 // eigenvalues ascending, without trigonometry: the smallest root of the characteristic polynomial by
-// Newton's method from 0, where the cubic (all its roots real and >= 0) is increasing and concave up to
-// that root, so the iterates rise to it without overshooting; then the null vector of S - l1 I as the
+// Newton's method from 0, where the cubic (all its roots real and >= 0) is increasing and concave on
+// [0, l1], so the iterates rise to it without overshooting; then the null vector of S - l1 I as the
 // longest cross product of two of its rows. This runs once per contact per step; it replaced Eigen's
 // closed-form solver, whose atan2 and sincos made it 14 % of a packing's step.
 Vec3 smallestEigenvector(const Mat3& s, Vec3& eigenvalues) {
@@ -40,10 +40,10 @@ Vec3 smallestEigenvector(const Mat3& s, Vec3& eigenvalues) {
   // eps l3^2 / l2, and the vector by that over l2 - l1: far more than a closed-form solver's eps l3 /
   // (l2 - l1) where the boundary is thin (l2 << l3). The Rayleigh quotient of the first vector, off by
   // only the square of that vector's error, gives l again for the second, at that solver's accuracy.
-  Vec3 v = Vec3::Zero();
+  Vec3 v = Vec3::Zero(), r0, r1, r2;
   for (int pass = 0; pass < 2; ++pass) {
     const Mat3 m = a - l * Mat3::Identity();
-    const Vec3 r0 = m.row(0), r1 = m.row(1), r2 = m.row(2);
+    r0 = m.row(0), r1 = m.row(1), r2 = m.row(2);
     const Vec3 x01 = r0.cross(r1), x02 = r0.cross(r2), x12 = r1.cross(r2);
     const double n01 = x01.squaredNorm(), n02 = x02.squaredNorm(), n12 = x12.squaredNorm();
     if (!(std::max({n01, n02, n12}) > 1e-24)) break;
@@ -55,8 +55,6 @@ Vec3 smallestEigenvector(const Mat3& s, Vec3& eigenvalues) {
   const double root = std::sqrt(std::max(0.0, sum * sum - 4.0 * product));
   eigenvalues = scale * Vec3(l, 0.5 * (sum - root), 0.5 * (sum + root));
   if (!v.isZero()) return v;
-  const Mat3 m = a - l * Mat3::Identity();
-  const Vec3 r0 = m.row(0), r1 = m.row(1), r2 = m.row(2);
   // Rank one or zero (the smallest eigenvalue double or triple): any vector across the longest row.
   const Vec3& r = r0.squaredNorm() >= r1.squaredNorm() && r0.squaredNorm() >= r2.squaredNorm()
                       ? r0
