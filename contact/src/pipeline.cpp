@@ -18,12 +18,25 @@ ContactPipeline::ContactPipeline(std::span<const geom::ConvexPolyhedron> shapes,
     : shapes_(shapes), options_(options) {
   shapeRadius_.reserve(shapes.size());
   for (const geom::ConvexPolyhedron& s : shapes) shapeRadius_.push_back(geom::boundingRadius(s));
+  countShapeBytes(0);
+}
+
+// Prefetching the next pair's shapes pays only when the shapes do not fit in the caches: on this
+// project's 2-core EPYC (1 MB L2 per core) with one thread, it makes the narrow phase ~8 % slower with
+// 0.5 MB of shapes (the 241-grain box), 4 % with 4.4 MB (2 169 grains), the same with 12 MB (6 025) and
+// 12 % faster with 49 MB (24 100 grains, a shape each). Hence on from 16 MB of shapes.
+void ContactPipeline::countShapeBytes(size_t from) {
+  constexpr size_t kPrefetchShapeBytes = size_t{16} << 20;
+  for (size_t i = from; i < shapes_.size(); ++i) shapeBytes_ += geom::blockBytes(shapes_[i]);
+  prefetchShapes_ = shapeBytes_ > kPrefetchShapeBytes;
 }
 
 void ContactPipeline::setShapes(std::span<const geom::ConvexPolyhedron> shapes) {
   assert(shapes.size() >= shapes_.size());
+  const size_t from = shapes_.size();
   shapes_ = shapes;
   for (size_t i = shapeRadius_.size(); i < shapes.size(); ++i) shapeRadius_.push_back(geom::boundingRadius(shapes[i]));
+  countShapeBytes(from);
 }
 
 void ContactPipeline::addBody(int id, int shape, const geom::Pose& pose) {
@@ -201,6 +214,15 @@ void ContactPipeline::update(std::span<const geom::Pose> poses) {
       int k = 0;
       for (int i = c0; i < c1; ++i) {
         Pair& p = pairs_[i];
+        if (prefetchShapes_) {
+          if (i + 2 < end) __builtin_prefetch(&shapes_[bodies_[pairs_[i + 2].key.b].shape]);
+          if (i + 1 < end) {
+            const Pair& q = pairs_[i + 1];
+            if (q.key.a != p.key.a) geom::prefetch(shapes_[bodies_[q.key.a].shape]);
+            geom::prefetch(shapes_[bodies_[q.key.b].shape]);
+            if (q.state.memoSlot >= 0) __builtin_prefetch(&memos_[q.state.memoSlot]);
+          }
+        }
         const bool wasTouching = p.state.touching;
         TouchMemo* memo = p.state.memoSlot >= 0 ? &memos_[p.state.memoSlot] : nullptr;
         const NarrowOutcome o = collide(shapes_[bodies_[p.key.a].shape], poses[p.key.a], shapes_[bodies_[p.key.b].shape],

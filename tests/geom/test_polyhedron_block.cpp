@@ -73,5 +73,14 @@ TEST(PolyhedronBlock, SizesMakeZeroedArraysOfThoseLengths) {
   EXPECT_THROW(ConvexPolyhedron(ShapeSizes{-1, 4, 12, 6, false}), GeomError);
 }
 
+TEST(PolyhedronBlock, BlockBytesCountEveryArray) {
+  // 5 vertices x 24, 4 planes x 32, 6 edges x 8, 5 + 6 offsets x 2, 3 x 12 indices x 2, 4 tags
+  EXPECT_EQ(blockBytes(ConvexPolyhedron(ShapeSizes{5, 4, 12, 6, true})), 120u + 128u + 48u + 22u + 72u + 4u);
+  EXPECT_EQ(blockBytes(ConvexPolyhedron(ShapeSizes{5, 4, 12, 6, false})), 120u + 128u + 48u + 22u + 72u);
+  const ConvexPolyhedron box = makeBox(Vec3(0.01, 0.02, 0.03));  // 8 vertices, 6 faces, 12 edges, 24 entries
+  EXPECT_EQ(blockBytes(box), 8u * 24u + 6u * 32u + 12u * 8u + (7u + 9u) * 2u + 3u * 24u * 2u + (box.faceTags.empty() ? 0u : 6u));
+  EXPECT_EQ(blockBytes(ConvexPolyhedron()), 0u);
+}
+
 }  // namespace
 }  // namespace ballast::geom

@@ -122,9 +122,12 @@ class ContactPipeline {
   void syncPairs();
   void shareCapacity();  // every worker's scratch gets the largest capacity any worker has
   void refit(int id, const geom::Pose& pose);
+  void countShapeBytes(size_t from);
 
   std::span<const geom::ConvexPolyhedron> shapes_;
   std::vector<double> shapeRadius_;
+  size_t shapeBytes_ = 0;        // the shapes' blocks
+  bool prefetchShapes_ = false;  // too many to stay cached: the narrow phase prefetches the next pair's
   PipelineOptions options_;
   SweepAndPrune broad_;
   std::vector<Body> bodies_;  // by id
