@@ -1,0 +1,6 @@
+add_executable(parallel_tests
+  test_bisection.cpp
+  test_ghosts.cpp
+)
+target_link_libraries(parallel_tests PRIVATE ballast::parallel GTest::gtest_main ballast_warnings)
+gtest_discover_tests(parallel_tests DISCOVERY_TIMEOUT 60)
