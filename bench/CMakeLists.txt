@@ -1,4 +1,4 @@
-foreach(lib IN ITEMS geom shapegen contact parallel solver)
+foreach(lib IN ITEMS base geom shapegen contact parallel solver)
   if(lib IN_LIST BALLAST_BUILD_LIBRARIES)
     add_subdirectory(${lib})
   endif()

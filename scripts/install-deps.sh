@@ -5,6 +5,8 @@ set -euo pipefail
 
 # libcairo2-dev draws the figures (ballast::plot); fonts-dejavu-core is the face its text is set in:
 # fontconfig would pull some font in anyway, this one is what the tests were made with.
+# libopenmpi-dev and openmpi-bin are MPI (ballast::parallel's processes, `mpirun` for its tests);
+# libvtk9-dev pulls them in too, but they are ours to list.
 # pybind11-dev, python3-dev, python3-numpy and python3-pytest build and test the Python module
 # (docs/python.md) for Debian's /usr/bin/python3; matplotlib stays optional (the examples skip plots).
 packages=(
@@ -12,6 +14,7 @@ packages=(
   libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev
   libboost-graph-dev
   libvtk9-dev
+  libopenmpi-dev openmpi-bin
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev zlib1g-dev
   libcairo2-dev fonts-dejavu-core

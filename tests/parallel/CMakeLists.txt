@@ -5,3 +5,20 @@ add_executable(parallel_tests
 )
 target_link_libraries(parallel_tests PRIVATE ballast::parallel GTest::gtest_main ballast_warnings)
 gtest_discover_tests(parallel_tests DISCOVERY_TIMEOUT 60)
+
+# Under mpirun: exact sums across 1, 2 and 3 processes, and a failure that stops them all. As root,
+# OpenMPI needs its two permissions; three processes on two cores need --oversubscribe. OpenMPI's own
+# allocations at exit are not ours to find: LeakSanitizer is off for these (the rest of ASan is on).
+find_package(MPI REQUIRED COMPONENTS CXX)
+add_executable(mpi_check mpi_check.cpp)
+target_link_libraries(mpi_check PRIVATE ballast::parallel ballast_warnings)
+set(BALLAST_MPI_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;ASAN_OPTIONS=detect_leaks=0")
+foreach(n IN ITEMS 1 2 3)
+  add_test(NAME parallel_mpi_sum_${n}
+           COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${n} --oversubscribe $<TARGET_FILE:mpi_check> sum)
+  set_tests_properties(parallel_mpi_sum_${n} PROPERTIES ENVIRONMENT "${BALLAST_MPI_ENV}" TIMEOUT 60 RUN_SERIAL TRUE)
+endforeach()
+add_test(NAME parallel_mpi_failure_stops_all
+         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${MPIEXEC_EXECUTABLE};${MPIEXEC_NUMPROC_FLAG};3;--oversubscribe;$<TARGET_FILE:mpi_check>;fail"
+                 -DEXPECT_CODE=3 "-DEXPECT=ballast: rank 2 of 3: a deliberate failure" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_failing.cmake)
+set_tests_properties(parallel_mpi_failure_stops_all PROPERTIES ENVIRONMENT "${BALLAST_MPI_ENV}" TIMEOUT 90 RUN_SERIAL TRUE)

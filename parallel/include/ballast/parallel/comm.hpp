@@ -1,0 +1,41 @@
+// The processes of an MPI run (MPI_COMM_WORLD), behind a header without MPI types. A process that was
+// not started by mpirun is a run of one (MPI's singleton start), so one code path serves both.
+//
+// What the run needs from MPI beyond messages: global sums with the same bits on any number of
+// processes (an ExactSum's integer words summed across them: integer addition does not depend on the
+// order), and failure that stops every process with the failing one's message instead of leaving the
+// others waiting in their next collective call.
+#pragma once
+
+#include "ballast/base/exact_sum.hpp"
+
+#include <string>
+
+namespace ballast::parallel {
+
+class Comm {
+ public:
+  // Starts MPI once per process (threads may exist, only this one calls MPI); finalized at exit.
+  static Comm& world();
+
+  int rank() const { return rank_; }
+  int size() const { return size_; }
+
+  // Every process gets the sum of all processes' terms, with the bits of one serial ExactSum.
+  ExactSum sum(const ExactSum& local) const;
+  void barrier() const;
+
+  // Writes "ballast: rank R of N: MESSAGE" on stderr and stops every process of the run, which exits
+  // with `code` (mpirun's exit code). Never returns.
+  [[noreturn]] void abortAll(const std::string& message, int code) const;
+
+  Comm(const Comm&) = delete;
+  Comm& operator=(const Comm&) = delete;
+
+ private:
+  Comm();
+  ~Comm();
+  int rank_ = 0, size_ = 1;
+};
+
+}  // namespace ballast::parallel
