@@ -7,6 +7,7 @@ add_library(ballast_parallel
   src/bisection.cpp
   src/comm.cpp
   src/ghosts.cpp
+  src/halo.cpp
 )
 add_library(ballast::parallel ALIAS ballast_parallel)
 target_include_directories(ballast_parallel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -2,9 +2,13 @@
 //   mpi_check sum   every rank sums its share of 20 000 terms spread over 600 decades; the exact sum
 //                   across ranks must have the bits of the serial sum of all of them (exit 0), and the
 //                   share depends on the process count, so 1, 2 and 3 processes agree only if it does;
+//   mpi_check halo  3 000 grains split over the processes: each fills its own grains' 13 values, the
+//                   halo exchange must give every ghost its owner's values bit for bit and leave
+//                   everything else untouched, twice over (the plan's buffers are reused);
 //   mpi_check fail  the last rank fails while the others wait in a collective call: every process
 //                   must stop, with the failing rank's message and exit code 3.
 #include "ballast/parallel/comm.hpp"
+#include "ballast/parallel/ghosts.hpp"
 
 #include <bit>
 #include <cmath>
@@ -41,6 +45,48 @@ int sum() {
   return same ? 0 : 1;
 }
 
+int halo() {
+  ballast::parallel::Comm& comm = ballast::parallel::Comm::world();
+  using ballast::parallel::Vec3;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0), half(0.005, 0.015);
+  const int n = 3000, stride = 13;
+  std::vector<Vec3> c;
+  std::vector<ballast::contact::Aabb> boxes;
+  for (int i = 0; i < n; ++i) {
+    c.emplace_back(u(rng), u(rng), 0.3 * u(rng));
+    const Vec3 h(half(rng), half(rng), half(rng));
+    boxes.push_back({c.back() - h, c.back() + h});
+  }
+  const auto sets = ballast::parallel::ghostSets(ballast::parallel::bisect(c, {}, comm.size()), c, boxes,
+                                                 ballast::parallel::reach(c, boxes));
+  ballast::parallel::HaloPlan plan = ballast::parallel::haloPlan(sets, comm.rank(), stride);
+  const double nan = std::nan("");
+  std::vector<double> v(static_cast<size_t>(n * stride), nan);
+  int bad = 0;
+  for (int round = 1; round <= 2; ++round) {
+    auto value = [&](int id, int k) { return round * id + k / 16.0; };
+    for (int id : sets.owned[static_cast<size_t>(comm.rank())])
+      for (int k = 0; k < stride; ++k) v[static_cast<size_t>(id * stride + k)] = value(id, k);
+    comm.exchange(plan, v);
+    std::vector<char> ghost(static_cast<size_t>(n), 0);
+    for (int id : sets.ghosts[static_cast<size_t>(comm.rank())]) ghost[static_cast<size_t>(id)] = 1;
+    for (int id = 0; id < n; ++id) {
+      const bool mine = sets.owner[static_cast<size_t>(id)] == comm.rank();
+      for (int k = 0; k < stride; ++k) {
+        const double x = v[static_cast<size_t>(id * stride + k)];
+        if (mine || ghost[static_cast<size_t>(id)]) bad += x == value(id, k) ? 0 : 1;
+        else bad += std::isnan(x) ? 0 : 1;
+      }
+    }
+  }
+  std::printf("rank %d of %d: %zu own grains, sent %zu, received %zu (%zu ghosts) from %zu peers: %d wrong values\n",
+              comm.rank(), comm.size(), sets.owned[static_cast<size_t>(comm.rank())].size(), plan.sentGrains(),
+              plan.receivedGrains(), sets.ghosts[static_cast<size_t>(comm.rank())].size(), plan.peers.size(), bad);
+  const bool exchanged = comm.size() == 1 || plan.receivedGrains() > 0;
+  return bad == 0 && exchanged ? 0 : 1;
+}
+
 int fail() {
   ballast::parallel::Comm& comm = ballast::parallel::Comm::world();
   if (comm.rank() == comm.size() - 1) comm.abortAll("a deliberate failure", 3);
@@ -53,7 +99,8 @@ int fail() {
 
 int main(int argc, char** argv) {
   if (argc == 2 && std::strcmp(argv[1], "sum") == 0) return sum();
+  if (argc == 2 && std::strcmp(argv[1], "halo") == 0) return halo();
   if (argc == 2 && std::strcmp(argv[1], "fail") == 0) return fail();
-  std::fprintf(stderr, "usage: mpi_check sum|fail\n");
+  std::fprintf(stderr, "usage: mpi_check sum|halo|fail\n");
   return 2;
 }

@@ -8,7 +8,9 @@
 #pragma once
 
 #include "ballast/base/exact_sum.hpp"
+#include "ballast/parallel/halo.hpp"
 
+#include <span>
 #include <string>
 
 namespace ballast::parallel {
@@ -24,6 +26,11 @@ class Comm {
   // Every process gets the sum of all processes' terms, with the bits of one serial ExactSum.
   ExactSum sum(const ExactSum& local) const;
   void barrier() const;
+
+  // The halo exchange: `values` holds `plan.stride` doubles per grain, by id; the plan's own grains
+  // are sent to the peers that hold them as ghosts, and its ghosts' values overwritten with their
+  // owners'. Bits travel unchanged; nothing is allocated.
+  void exchange(HaloPlan& plan, std::span<double> values) const;
 
   // Writes "ballast: rank R of N: MESSAGE" on stderr and stops every process of the run, which exits
   // with `code` (mpirun's exit code). Never returns.
