@@ -24,9 +24,9 @@ void BM_ExactSum(benchmark::State& state) {
     for (double v : x) s.add(v);
     benchmark::DoNotOptimize(s.value());
   }
-  state.counters["ns_per_term"] =
+  // Seconds per term (an inverted rate of terms): shown as e.g. "3.8n".
+  state.counters["seconds_per_term"] =
       benchmark::Counter(static_cast<double>(x.size()), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
-  state.counters["ns_per_term"] = state.counters["ns_per_term"].value * 1e9;
 }
 BENCHMARK(BM_ExactSum)->Arg(16)->Arg(1000)->Arg(100000);
 
@@ -37,9 +37,9 @@ void BM_PlainSum(benchmark::State& state) {
     for (double v : x) s += v;
     benchmark::DoNotOptimize(s);
   }
-  state.counters["ns_per_term"] =
+  // Seconds per term (an inverted rate of terms): shown as e.g. "3.8n".
+  state.counters["seconds_per_term"] =
       benchmark::Counter(static_cast<double>(x.size()), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
-  state.counters["ns_per_term"] = state.counters["ns_per_term"].value * 1e9;
 }
 BENCHMARK(BM_PlainSum)->Arg(16)->Arg(1000)->Arg(100000);
 
