@@ -14,7 +14,8 @@ namespace {
 static_assert(std::is_trivially_destructible_v<Vec3> && std::is_trivially_destructible_v<Plane>);
 static_assert(std::is_trivially_copyable_v<Edge> && std::is_trivially_copyable_v<ShapeIndex>);
 
-// Byte offsets of the arrays: the 8-byte-aligned ones first, then the 2-byte ones, then the tags.
+// Byte offsets of the arrays: the 8-byte-aligned ones first, then the 2-byte ones, then the tags. The
+// vertices and then the planes open the block: prefetch() (polyhedron.hpp) fetches that range.
 struct Layout {
   size_t vertices, planes, edges, faceStart, vertexFaceStart, faceVertices, vertexFaces, faceNeighbour, faceTags, bytes;
 };
@@ -68,6 +69,9 @@ ConvexPolyhedron::ConvexPolyhedron(const ShapeSizes& s) {
   faceNeighbour = at<const ShapeIndex>(b, l.faceNeighbour, ne);
   faceTags = at<const std::uint8_t>(b, l.faceTags, s.tagged ? nf : 0);
 }
+
+// A shape has a block exactly when it has face offsets (faceCount() + 1 of them).
+size_t blockBytes(const ConvexPolyhedron& s) { return s.faceStart.empty() ? 0 : layout(s.sizes()).bytes; }
 
 ShapeSizes ConvexPolyhedron::sizes() const {
   return {vertexCount(), faceCount(), static_cast<int>(faceVertices.size()), edgeCount(), !faceTags.empty()};

@@ -94,17 +94,13 @@ struct ConvexPolyhedron {
   std::unique_ptr<std::byte[]> block_;
 };
 
-// The bytes of a shape's arrays (its block, from the vertices to the last array's end).
-inline size_t blockBytes(const ConvexPolyhedron& s) {
-  if (s.vertices.empty()) return 0;
-  const auto* end = s.faceTags.empty() ? reinterpret_cast<const std::byte*>(s.faceNeighbour.data() + s.faceNeighbour.size())
-                                       : reinterpret_cast<const std::byte*>(s.faceTags.data() + s.faceTags.size());
-  return static_cast<size_t>(end - reinterpret_cast<const std::byte*>(s.vertices.data()));
-}
+// The bytes of a shape's arrays: the size of its block (0 for a shape without one).
+size_t blockBytes(const ConvexPolyhedron& s);
 
-// Asks the caches for a shape's vertices and planes (the front of its block, what every test reads
-// first) ahead of their use: on a big bed every grain has a shape of its own, and the narrow phase
-// otherwise waits on memory for the next pair's shape. A hint only.
+// Asks the caches for a shape's vertices and planes (the front of its block, in that order, as
+// polyhedron_block.cpp lays it out; what every test reads first) ahead of their use: on a big bed every
+// grain has a shape of its own, and the narrow phase otherwise waits on memory for the next pair's
+// shape. A hint only.
 inline void prefetch(const ConvexPolyhedron& s) {
   const char* p = reinterpret_cast<const char*>(s.vertices.data());
   const char* end = reinterpret_cast<const char*>(s.planes.data() + s.planes.size());
