@@ -10,6 +10,8 @@
 #include "ballast/parallel/comm.hpp"
 #include "ballast/parallel/ghosts.hpp"
 
+#include "random_grains.hpp"
+
 #include <bit>
 #include <cmath>
 #include <cstdio>
@@ -48,16 +50,10 @@ int sum() {
 int halo() {
   ballast::parallel::Comm& comm = ballast::parallel::Comm::world();
   using ballast::parallel::Vec3;
-  std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> u(0.0, 1.0), half(0.005, 0.015);
   const int n = 3000, stride = 13;
-  std::vector<Vec3> c;
-  std::vector<ballast::contact::Aabb> boxes;
-  for (int i = 0; i < n; ++i) {
-    c.emplace_back(u(rng), u(rng), 0.3 * u(rng));
-    const Vec3 h(half(rng), half(rng), half(rng));
-    boxes.push_back({c.back() - h, c.back() + h});
-  }
+  const ballast::parallel::test::Grains g = ballast::parallel::test::randomGrains(n, 5, 0.3, 0.015);
+  const std::vector<Vec3>& c = g.centroids;
+  const std::vector<ballast::contact::Aabb>& boxes = g.boxes;
   const auto sets = ballast::parallel::ghostSets(ballast::parallel::bisect(c, {}, comm.size()), c, boxes,
                                                  ballast::parallel::reach(c, boxes));
   ballast::parallel::HaloPlan plan = ballast::parallel::haloPlan(sets, comm.rank(), stride);

@@ -2,33 +2,19 @@
 // copies what it owns, and the reach is the largest centroid-to-side distance.
 #include "ballast/parallel/ghosts.hpp"
 
+#include "random_grains.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <random>
 
 namespace ballast::parallel {
 namespace {
 
-struct Grains {
-  std::vector<Vec3> centroids;
-  std::vector<contact::Aabb> boxes;
-};
+using test::Grains;
 
 // Boxes of 1-3 cm around centroids off their centres, in a 1 x 1 x 0.3 m bed.
-Grains randomGrains(int n, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0), half(0.005, 0.015), off(-0.4, 0.4);
-  Grains g;
-  for (int i = 0; i < n; ++i) {
-    const Vec3 c(u(rng), u(rng), 0.3 * u(rng));
-    const Vec3 h(half(rng), half(rng), half(rng));
-    const Vec3 shift = Vec3(off(rng), off(rng), off(rng)).cwiseProduct(h);
-    g.centroids.push_back(c);
-    g.boxes.push_back({c - h + shift, c + h + shift});
-  }
-  return g;
-}
+Grains randomGrains(int n, std::uint64_t seed) { return test::randomGrains(n, seed, 0.3, 0.015, 0.4); }
 
 bool has(const std::vector<int>& sorted, int x) { return std::binary_search(sorted.begin(), sorted.end(), x); }
 

@@ -2,10 +2,11 @@
 // process receives exactly its ghosts.
 #include "ballast/parallel/halo.hpp"
 
+#include "random_grains.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <random>
 #include <stdexcept>
 
 namespace ballast::parallel {
@@ -18,15 +19,9 @@ const std::vector<int>& listFor(const HaloPlan& plan, const std::vector<std::vec
 }
 
 TEST(Halo, SendsMatchReceivesAndEveryGhostIsReceivedOnce) {
-  std::mt19937_64 rng(3);
-  std::uniform_real_distribution<double> u(0.0, 1.0), half(0.005, 0.02);
-  std::vector<Vec3> c;
-  std::vector<contact::Aabb> boxes;
-  for (int i = 0; i < 2000; ++i) {
-    c.emplace_back(u(rng), u(rng), 0.2 * u(rng));
-    const Vec3 h(half(rng), half(rng), half(rng));
-    boxes.push_back({c.back() - h, c.back() + h});
-  }
+  const test::Grains g = test::randomGrains(2000, 3, 0.2, 0.02);
+  const std::vector<Vec3>& c = g.centroids;
+  const std::vector<contact::Aabb>& boxes = g.boxes;
   const int parts = 5;
   const GhostSets sets = ghostSets(bisect(c, {}, parts), c, boxes, reach(c, boxes));
   std::vector<HaloPlan> plans;
