@@ -102,13 +102,61 @@ void ContactPipeline::syncPairs() {
     if (p.state.touching) ended_.push_back({p.key.a, p.key.b, false, p.state.shearSlot});
     releaseMemo(p.state);
   };
+  // Imported pairs are new here: they take their carried state, or end when they are no candidates.
+  size_t m = 0;
+  auto importedEnd = [&](const CarriedContact& c) { ended_.push_back({c.a, c.b, false, c.shearSlot}); };
+  auto before = [](const CarriedContact& c, const BodyPair& k) { return c.a < k.a || (c.a == k.a && c.b < k.b); };
   for (const BodyPair& key : broad_.pairs()) {
     while (i < pairs_.size() && pairs_[i].key < key) drop(pairs_[i++]);
-    if (i < pairs_.size() && pairs_[i].key == key) nextPairs_.push_back(pairs_[i++]);
-    else nextPairs_.push_back({key, {}});
+    while (m < imports_.size() && before(imports_[m], key)) importedEnd(imports_[m++]);
+    if (i < pairs_.size() && pairs_[i].key == key) {
+      nextPairs_.push_back(pairs_[i++]);
+    } else if (m < imports_.size() && imports_[m].a == key.a && imports_[m].b == key.b) {
+      const CarriedContact& c = imports_[m++];
+      Pair p{key, {}};
+      p.state.touching = true;
+      p.state.age = c.age;
+      p.state.shearSlot = c.shearSlot;
+      memos_[takeMemo(p.state)].lastCentroid = c.lastCentroid;
+      nextPairs_.push_back(p);
+    } else {
+      nextPairs_.push_back({key, {}});
+    }
   }
   while (i < pairs_.size()) drop(pairs_[i++]);
+  while (m < imports_.size()) importedEnd(imports_[m++]);
+  imports_.clear();
   pairs_.swap(nextPairs_);
+}
+
+void ContactPipeline::carriedContacts(std::vector<CarriedContact>& out) const {
+  out.clear();
+  for (size_t k = 0; k < contacts_.size(); ++k) {
+    const PairState& s = pairs_[contactPair_[k]].state;
+    out.push_back({contacts_[k].a, contacts_[k].b, false, s.age, s.shearSlot,
+                   s.memoSlot >= 0 ? memos_[s.memoSlot].lastCentroid : Vec3::Zero()});
+  }
+  for (size_t k = 0; k < wallContacts_.size(); ++k) {
+    const WallState& s = wallStates_[wallContactState_[k]];
+    out.push_back({wallContacts_[k].a, wallContacts_[k].b, true, s.age, s.shearSlot, Vec3::Zero()});
+  }
+}
+
+void ContactPipeline::importContacts(std::span<const CarriedContact> contacts) {
+  const int nw = static_cast<int>(walls_.size());
+  for (const CarriedContact& c : contacts) {
+    if (!c.isWall) {
+      assert(imports_.empty() || imports_.back().a < c.a || (imports_.back().a == c.a && imports_.back().b < c.b));
+      imports_.push_back(c);
+      continue;
+    }
+    assert(broad_.contains(c.b) && c.a >= 0 && c.a < nw);
+    WallState& s = wallStates_[static_cast<size_t>(c.b) * nw + c.a];
+    s.touching = true;
+    s.age = c.age;
+    s.shearSlot = c.shearSlot;
+  }
+  if (!imports_.empty()) pairsVersion_ = ~std::uint64_t{0};  // match them at the next update
 }
 
 int ContactPipeline::takeMemo(PairState& s) {

@@ -24,4 +24,21 @@ inline geom::ConvexPolyhedron paperGrain(std::mt19937_64& rng, int points = 24) 
   return geom::toPrincipalFrame(geom::convexHull(pts)).shape;
 }
 
+// n paper grains at random orientations, their centroids uniform in [0, x] x [0, y] x [0, z]: a loose
+// heap with many touching pairs at ~0.2 m x 0.2 m x 0.07 m for 120-160 grains.
+struct RandomHeap {
+  std::vector<geom::ConvexPolyhedron> shapes;
+  std::vector<geom::Pose> poses;
+};
+
+inline RandomHeap randomHeap(std::mt19937_64& rng, int n, const geom::Vec3& extent) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  RandomHeap h;
+  for (int i = 0; i < n; ++i) {
+    h.shapes.push_back(paperGrain(rng));
+    h.poses.push_back({randomRotation(rng), geom::Vec3(extent.x() * u(rng), extent.y() * u(rng), extent.z() * u(rng))});
+  }
+  return h;
+}
+
 }  // namespace ballast::test

@@ -33,12 +33,7 @@ TEST(PartPipeline, APartFindsItsGrainsContactsExactlyAsTheWholeSceneDoes) {
   std::mt19937_64 rng(17);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const int n = 160;
-  std::vector<geom::ConvexPolyhedron> shapes;
-  std::vector<geom::Pose> poses;
-  for (int i = 0; i < n; ++i) {
-    shapes.push_back(ballast::test::paperGrain(rng));
-    poses.push_back({ballast::test::randomRotation(rng), Vec3(0.25 * u(rng), 0.25 * u(rng), 0.08 * u(rng))});
-  }
+  auto [shapes, poses] = ballast::test::randomHeap(rng, n, Vec3(0.25, 0.25, 0.08));
   contact::PipelineOptions opt;
   opt.margin = 0.001;
   contact::ContactPipeline whole(shapes, opt);

@@ -38,6 +38,16 @@ struct WallContactState {
   int shearSlot = -1;
 };
 
+// A touching pair or grain-wall contact as one update carries it to the next: what another pipeline
+// needs to continue it with the same bits (grains of an MPI run move between processes).
+struct CarriedContact {
+  int a = -1, b = -1;  // as in ContactGeometry: grains a < b, or wall a and grain b
+  bool isWall = false;
+  int age = 0;
+  int shearSlot = -1;
+  Vec3 lastCentroid = Vec3::Zero();  // pairs: the last intersection's centroid (the next step's hint)
+};
+
 struct PipelineStats {
   int bodies = 0;
   int refitted = 0;          // boxes recomputed this step
@@ -90,6 +100,15 @@ class ContactPipeline {
     wallContacts_[contactIndex].shearSlot = slot;
   }
 
+  // The touching pairs and grain-wall contacts of the last update, in the order of contacts() and
+  // wallContacts().
+  void carriedContacts(std::vector<CarriedContact>& out) const;
+  // Contacts to continue here, each with at least one grain added since the last update (so none is
+  // here yet): a wall contact's state is set now, a pair's when it first appears among the candidate
+  // pairs at the next update, which reports it ended if it does not (its fat boxes no longer meet).
+  // Pairs sorted by (a, b).
+  void importContacts(std::span<const CarriedContact> contacts);
+
   // Everything update() carries from one step to the next (checkpoints): each body's shape, presence
   // and fitted pose, pending removals, the candidate pairs with their caches, the walls and the
   // grain-wall contact states. Restored into a pipeline built over the same shapes with the same
@@ -138,6 +157,7 @@ class ContactPipeline {
   std::vector<Wall> walls_;
   std::vector<WallState> wallStates_;  // id * walls + wall
   std::vector<Pair> pairs_, nextPairs_;  // aligned with broad_.pairs()
+  std::vector<CarriedContact> imports_;  // pairs to continue when they appear (importContacts)
   // The touching pairs' memos (PairState::memoSlot), and the free slots. A pair gets a slot in the
   // serial pass of the step it starts touching, and gives it back when it stops or leaves the broad
   // phase: only contacts carry one.
