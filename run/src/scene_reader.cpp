@@ -169,6 +169,10 @@ void Parser::simulation(Table& root) {
     if (*m < 0.0) t.fail(*s->get("margin"), "margin", "must be >= 0");
     o.margin = *m;
   }
+  if (auto m = t.number("skin")) {
+    if (!(*m > 0.0)) t.fail(*s->get("skin"), "skin", "must be positive");
+    o.skin = *m;
+  }
   if (auto m = t.string("shear_model")) {
     if (*m == "paper") o.shearModel = solver::ShearModel::Paper;
     else if (*m == "area") o.shearModel = solver::ShearModel::Area;

@@ -21,20 +21,22 @@ Quat addScaled(const Quat& q, const Quat& d, double h) {
 
 }  // namespace
 
-IntegrationSums integrateBodies(Bodies& b, int begin, int end, std::span<const Vec3> contactForce,
-                                std::span<const Vec3> contactTorque, double dt, double d, const Vec3& g) {
-  IntegrationSums sums;
+void integrateBodies(Bodies& b, int begin, int end, std::span<const Vec3> contactForce,
+                     std::span<const Vec3> contactTorque, double dt, double d, const Vec3& g, IntegrationSums& sums,
+                     std::span<const std::uint8_t> owned) {
   for (int i = begin; i < end; ++i) {
-    if (!b.alive[i]) continue;
+    if (!b.alive[i] || (!owned.empty() && !owned[i])) continue;
+    ++sums.grains;
     const double m = b.mass[i];
     const std::uint8_t blocked = b.blocked[i];
     const Vec3 force = contactForce[i] + m * g + b.externalForce[i];
     Vec3 torque = contactTorque[i] + b.externalTorque[i];
     if ((blocked & BlockAll) == 0) {
-      sums.resultant += force.norm();
+      sums.resultant.add(force.norm());
       ++sums.free;
     }
 
+    double damping = 0.0;  // the work of the damping forces and torques on this body
     // Translation: leapfrog, Cundall damping per component with the velocity estimated at time t.
     Vec3& v = b.velocity[i];
     const Vec3 vOld = v;
@@ -44,14 +46,14 @@ IntegrationSums integrateBodies(Bodies& b, int begin, int end, std::span<const V
       const double ad = d > 0.0 ? a * (1.0 - d * sign(a * (v[k] + 0.5 * dt * a))) : a;
       v[k] += dt * ad;
       // Work of the damping force m (ad - a) over the step, with the mean of the two half-step velocities.
-      sums.damping -= m * (ad - a) * 0.5 * (vOld[k] + v[k]) * dt;
+      damping -= m * (ad - a) * 0.5 * (vOld[k] + v[k]) * dt;
     }
     // Work over the step with the mean of the half-step velocities: exactly what changes the kinetic
     // energy kept at half steps.
     const Vec3 vMean = 0.5 * (vOld + v);
     b.pose[i].t += dt * v;
-    sums.gravity += m * g.dot(vMean) * dt;
-    sums.load += b.externalForce[i].dot(vMean) * dt;
+    sums.gravity.add(m * g.dot(vMean) * dt);
+    sums.load.add(b.externalForce[i].dot(vMean) * dt);
 
     // Rotation.
     Pose& pose = b.pose[i];
@@ -81,11 +83,11 @@ IntegrationSums integrateBodies(Bodies& b, int begin, int end, std::span<const V
       const Vec3 wBodyHalf = (qHalf.conjugate() * L).cwiseQuotient(inertia);
       pose.q = addScaled(q, dotQ(wBodyHalf, qHalf), dt).normalized();
       w = qHalf * wBodyHalf;
-      sums.damping -= dampTorque.dot(0.5 * (wOld + w)) * dt;
+      damping -= dampTorque.dot(0.5 * (wOld + w)) * dt;
     }
-    sums.kinetic += 0.5 * m * v.squaredNorm() + 0.5 * b.angularMomentum[i].dot(w);
+    sums.kinetic.add(0.5 * m * v.squaredNorm() + 0.5 * b.angularMomentum[i].dot(w));
+    sums.damping.add(damping);  // the body's own terms first, in a fixed order
   }
-  return sums;
 }
 
 }  // namespace ballast::solver

@@ -7,8 +7,9 @@ namespace ballast::solver {
 double coordinationNumber(const Simulation& sim, bool countWalls) {
   const int grains = sim.measures().grains;
   if (grains == 0) return 0.0;
-  const double ends = 2.0 * static_cast<double>(sim.contacts().size()) +
-                      (countWalls ? static_cast<double>(sim.wallContacts().size()) : 0.0);
+  // The step's counts, not this process's contact lists (a run over processes holds a part of them).
+  const double ends = 2.0 * static_cast<double>(sim.measures().contacts) +
+                      (countWalls ? static_cast<double>(sim.measures().wallContacts) : 0.0);
   return ends / grains;
 }
 

@@ -196,10 +196,11 @@ void Simulation::removeGrain(int id) {
   b.velocity[id].setZero();
   b.angularVelocity[id].setZero();
   b.angularMomentum[id].setZero();
-  pipe_->removeBody(id);
+  if (pipe_->hasBody(id)) pipe_->removeBody(id);  // of a run over processes, it may be held elsewhere
 }
 
 int Simulation::removeGrainsAbove(double z) {
+  synchronize();  // every grain's pose, and the velocity its removal takes away
   int removed = 0;
   const Bodies& b = state_.bodies;
   for (int id = 0; id < b.size(); ++id) {
@@ -299,6 +300,55 @@ void Simulation::crush() {
     const auto pieces = cutThroughCentroid(shapes_[b.shape[id]], normals, h);
     if (pieces.size() > 1) splitGrain(id, pieces);  // no cut could be made: the grain stays whole
   }
+}
+
+}  // namespace ballast::solver
+
+namespace ballast::solver {
+
+void Simulation::setDistribution(Distribution* d) {
+  dist_ = d;
+  if (!d) owned_.clear();
+}
+
+void Simulation::ownedContacts(std::vector<CarriedState>& out) const {
+  static thread_local std::vector<contact::CarriedContact> carried;
+  pipe_->carriedContacts(carried);
+  out.clear();
+  for (const contact::CarriedContact& c : carried)
+    if (owns(c.b)) out.push_back({c, state_.histories[c.shearSlot]});
+}
+
+void Simulation::repartition(std::vector<std::uint8_t> owned, std::span<const int> held,
+                             std::span<const CarriedState> carried) {
+  const Bodies& b = state_.bodies;
+  const int n = b.size();
+  if (static_cast<int>(owned.size()) != n) throw std::invalid_argument("repartition: one ownership flag per body");
+  std::vector<std::uint8_t> keep(n, 0), added(n, 0);
+  for (int id : held) {
+    if (id < 0 || id >= n || !b.alive[id]) throw std::invalid_argument("repartition: held grain " + std::to_string(id) + " is not alive");
+    keep[id] = 1;
+  }
+  for (int id = 0; id < n; ++id) {
+    if (pipe_->hasBody(id) && !keep[id]) pipe_->removeBody(id);
+    if (keep[id] && !pipe_->hasBody(id)) {
+      pipe_->addBody(id, b.shape[id], b.pose[id]);
+      added[id] = 1;
+    }
+  }
+  // The contacts of grains that come here continue with their carried state, in a slot of this process.
+  std::vector<contact::CarriedContact> imports;
+  for (const CarriedState& s : carried) {
+    const contact::CarriedContact& c = s.contact;
+    const bool comes = c.isWall ? added[c.b] != 0 : (keep[c.a] && keep[c.b] && (added[c.a] || added[c.b]));
+    if (!comes || (c.isWall && !keep[c.b])) continue;
+    const int slot = allocateSlot();
+    state_.histories[slot] = s.history;
+    imports.push_back(c);
+    imports.back().shearSlot = slot;
+  }
+  pipe_->importContacts(imports);
+  owned_ = std::move(owned);
 }
 
 }  // namespace ballast::solver

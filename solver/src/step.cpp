@@ -12,10 +12,20 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Bodies are integrated and summed in blocks of this many ids, whatever the thread count: each block's
-// partial sums are formed in id order and the blocks are added in order, so the bits never change.
+// Bodies are integrated in blocks of this many ids; the global sums are exact, so neither the blocks nor
+// the threads (nor the processes) that take them change their bits.
 constexpr int kBlock = 64;
 constexpr int kContactChunk = 32;
+
+// The step's global sums (Simulation::global_), then three per wall: the grains' force on it.
+enum : int {
+  kElasticN, kElasticS, kWinkler, kCapped, kFriction, kStiffness, kForceSum,  // BodyContactSums' order
+  kKinetic, kGravity, kLoad, kDamping, kResultant,
+  kSeparated, kRemoved, kCrushing,  // the stored energy of contacts that ended
+  kSums
+};
+// And its counts (Simulation::counts_).
+enum : int { kFree, kGrains, kContacts, kWallContacts, kSliding, kCounts };
 
 }  // namespace
 
@@ -42,7 +52,10 @@ void Simulation::prepare() {
   const int n = state_.bodies.size();
   bodyForce_.assign(n, Vec3::Zero());
   bodyTorque_.assign(n, Vec3::Zero());
-  blocks_.assign((n + kBlock - 1) / kBlock, {});
+  bodyContact_.assign(n, {});
+  workerSums_.resize(pool_ ? static_cast<size_t>(pool_->size()) : 1);
+  global_.resize(kSums + 3 * state_.walls.size());
+  counts_.assign(kCounts, 0);
   if (!state_.started) {
     // The balance starts from the kinetic energy of the initial (half-step) velocities.
     double ke = 0.0;
@@ -60,25 +73,31 @@ void Simulation::prepare() {
   prepared_ = true;
 }
 
-void Simulation::detect() { pipe_->update(state_.bodies.pose); }
+void Simulation::detect() {
+  if (dist_) dist_->beforeDetect(*this);
+  pipe_->update(state_.bodies.pose);
+}
 
 // Ended contacts give their slot back, new ones take one, both in list order.
 void Simulation::assignHistories() {
   const Bodies& b = state_.bodies;
+  if (global_.size() != kSums + 3 * state_.walls.size()) global_.resize(kSums + 3 * state_.walls.size());  // a wall came
+  for (ExactSum& x : global_) x.clear();
   for (const contact::EndedContact& e : pipe_->ended()) {
     if (e.shearSlot < 0) continue;
+    state_.freeSlots.push_back(e.shearSlot);
+    const bool gone = !b.alive[e.b] || (!e.isWall && !b.alive[e.a]);
+    // Of a run over processes, a contact's energy is its grain b's owner's; a contact that ends here
+    // because one of its grains is no longer held here goes on elsewhere.
+    if (!owns(e.b) || (!gone && (!pipe_->hasBody(e.b) || (!e.isWall && !pipe_->hasBody(e.a))))) continue;
     const ContactHistory& h = state_.histories[e.shearSlot];
     // A contact that ends because a grain was removed takes its stored energy out of the system; one
     // that separates has (ideally) none left, and what is left is booked as `separated`.
     const double ks = h.ks;
     const double stored = h.normalEnergy + (ks > 0.0 ? h.shear.squaredNorm() / (2.0 * ks) : 0.0);
-    if (!b.alive[e.b] || (!e.isWall && !b.alive[e.a])) {
-      // A grain that split releases its contacts' energy (the crushing term); a removed one takes it away.
-      (b.split[e.b] || (!e.isWall && b.split[e.a]) ? state_.energy.crushing : state_.energy.removed) += stored;
-    } else {
-      state_.energy.separated += stored;
-    }
-    state_.freeSlots.push_back(e.shearSlot);
+    // A grain that split releases its contacts' energy (the crushing term); a removed one takes it away.
+    if (gone) global_[b.split[e.b] || (!e.isWall && b.split[e.a]) ? kCrushing : kRemoved].add(stored);
+    else global_[kSeparated].add(stored);
   }
   const auto gc = pipe_->contacts();
   const auto wc = pipe_->wallContacts();
@@ -158,7 +177,9 @@ void Simulation::computeForces() {
   else chunk(0, nc, 0);
 }
 
-// In contact order (deterministic), with the contact energies and force statistics.
+// In contact order (deterministic): the forces and torques on bodies, each grain's contact sums (in
+// bodyContact_, summed exactly over grains in integrate()), and the walls' forces, exactly. Of a run over
+// processes, a contact enters the global sums on the process that owns its grain b.
 void Simulation::accumulate() {
   const auto gc = pipe_->contacts();
   const auto wc = pipe_->wallContacts();
@@ -166,44 +187,42 @@ void Simulation::accumulate() {
   const Bodies& b = state_.bodies;
   std::fill(bodyForce_.begin(), bodyForce_.end(), Vec3::Zero());
   std::fill(bodyTorque_.begin(), bodyTorque_.end(), Vec3::Zero());
-  for (WallBody& w : state_.walls) w.contactForce.setZero();
-  double elasticN = 0.0, elasticS = 0.0, friction = 0.0, forceSum = 0.0, winkler = 0.0, capped = 0.0, stiffness = 0.0;
-  int sliding = 0;
+  std::fill(bodyContact_.begin(), bodyContact_.end(), BodyContactSums{});
+  std::int64_t sliding = 0, contacts = 0, wallContacts = 0;
   for (int k = 0; k < nc; ++k) {
     const bool isWall = k >= static_cast<int>(gc.size());
     const contact::ContactGeometry& c = isWall ? wc[k - gc.size()] : gc[k];
     const ContactForce& f = forces_[k];
     bodyForce_[c.b] += f.force;
     bodyTorque_[c.b] += f.torqueB;
+    const bool counted = owns(c.b);
     int matA = 0;
     if (isWall) {
-      state_.walls[c.a].contactForce -= f.force;
+      if (counted)
+        for (int x = 0; x < 3; ++x) global_[kSums + 3 * c.a + x].add(-f.force[x]);
       matA = state_.walls[c.a].spec.wall.material;
     } else {
       bodyForce_[c.a] -= f.force;
       bodyTorque_[c.a] += f.torqueA;
       matA = b.material[c.a];
     }
+    if (!counted) continue;
     const ContactHistory& h = state_.histories[c.shearSlot];
     const ContactParams& p = params(matA, b.material[c.b]);
     const double ks = f.ks;
-    elasticN += h.normalEnergy;
-    if (c.capDepth >= 0.0) winkler += p.kn * c.volume * c.capDepth, capped += h.normalEnergy;
-    if (ks > 0.0) elasticS += f.shear * f.shear / (2.0 * ks);
-    friction += f.frictionWork;
-    stiffness += f.stiffnessWork;
-    forceSum += f.force.norm();
+    BodyContactSums& s = bodyContact_[c.b];
+    s.elasticN += h.normalEnergy;
+    if (c.capDepth >= 0.0) s.winkler += p.kn * c.volume * c.capDepth, s.capped += h.normalEnergy;
+    if (ks > 0.0) s.elasticS += f.shear * f.shear / (2.0 * ks);
+    s.friction += f.frictionWork;
+    s.stiffness += f.stiffnessWork;
+    s.forceSum += f.force.norm();
     sliding += f.sliding ? 1 : 0;
+    ++(isWall ? wallContacts : contacts);
   }
-  Energies& e = state_.energy;
-  e.friction += friction;
-  e.stiffnessWork += stiffness;
-  e.elasticNormal = elasticN;
-  e.elasticShear = elasticS;
-  e.winkler = winkler;
-  e.cappedNormal = capped;
-  forceSum_ = forceSum;
-  sliding_ = sliding;
+  counts_[kSliding] = sliding;
+  counts_[kContacts] = contacts;
+  counts_[kWallContacts] = wallContacts;
 }
 
 void Simulation::integrate() {
@@ -211,30 +230,69 @@ void Simulation::integrate() {
   const int n = b.size();
   const double dt = state_.dt, d = state_.damping;
   const Vec3 g = state_.gravity;
-  auto block = [&](int begin, int end, int) {
-    blocks_[begin / kBlock] = integrateBodies(b, begin, end, bodyForce_, bodyTorque_, dt, d, g);
+  const size_t workers = pool_ ? static_cast<size_t>(pool_->size()) : 1;
+  if (workerSums_.size() != workers) workerSums_.resize(workers);
+  for (WorkerSums& s : workerSums_) {
+    for (ExactSum& x : s.contact) x.clear();
+    s.integration.clear();
+  }
+  auto block = [&](int begin, int end, int worker) {
+    WorkerSums& s = workerSums_[static_cast<size_t>(worker)];
+    for (int i = begin; i < end; ++i) {
+      const BodyContactSums& c = bodyContact_[i];  // zero for grains not owned here
+      s.contact[kElasticN].add(c.elasticN), s.contact[kElasticS].add(c.elasticS);
+      s.contact[kWinkler].add(c.winkler), s.contact[kCapped].add(c.capped);
+      s.contact[kFriction].add(c.friction), s.contact[kStiffness].add(c.stiffness);
+      s.contact[kForceSum].add(c.forceSum);
+    }
+    integrateBodies(b, begin, end, bodyForce_, bodyTorque_, dt, d, g, s.integration, owned_);
   };
   if (pool_) pool_->forChunks(n, kBlock, block);
   else
     for (int begin = 0; begin < n; begin += kBlock) block(begin, std::min(n, begin + kBlock), 0);
-  IntegrationSums total;
-  for (const IntegrationSums& s : blocks_) total += s;
+  std::int64_t free = 0, grains = 0;
+  for (const WorkerSums& s : workerSums_) {
+    for (int k = 0; k < kKinetic; ++k) global_[k] += s.contact[k];
+    const IntegrationSums& t = s.integration;
+    global_[kKinetic] += t.kinetic, global_[kGravity] += t.gravity, global_[kLoad] += t.load;
+    global_[kDamping] += t.damping, global_[kResultant] += t.resultant;
+    free += t.free, grains += t.grains;
+  }
+  counts_[kFree] = free;
+  counts_[kGrains] = grains;
+  if (dist_) dist_->reduce(*this, global_, counts_);
+
   Energies& e = state_.energy;
-  e.kinetic = total.kinetic;
-  e.gravityWork += total.gravity;
-  e.loadWork += total.load;
-  e.damping += total.damping;
+  e.friction += global_[kFriction].value();
+  e.stiffnessWork += global_[kStiffness].value();
+  e.elasticNormal = global_[kElasticN].value();
+  e.elasticShear = global_[kElasticS].value();
+  e.winkler = global_[kWinkler].value();
+  e.cappedNormal = global_[kCapped].value();
+  e.kinetic = global_[kKinetic].value();
+  e.gravityWork += global_[kGravity].value();
+  e.loadWork += global_[kLoad].value();
+  e.damping += global_[kDamping].value();
+  e.separated += global_[kSeparated].value();
+  e.removed += global_[kRemoved].value();
+  e.crushing += global_[kCrushing].value();
+  for (int w = 0; w < wallCount(); ++w) {
+    const ExactSum* f = &global_[kSums + 3 * static_cast<size_t>(w)];
+    state_.walls[w].contactForce = Vec3(f[0].value(), f[1].value(), f[2].value());
+  }
   moveWalls(state_.walls, state_.time, dt, state_.gravity, state_.damping, e);
   for (int w = 0; w < wallCount(); ++w) pipe_->wall(w).point = state_.walls[w].spec.wall.point;
+  if (dist_) dist_->afterIntegrate(*this);
 
-  const int nc = static_cast<int>(pipe_->contacts().size() + pipe_->wallContacts().size());
+  const std::int64_t nc = counts_[kContacts] + counts_[kWallContacts];
+  const double forceSum = global_[kForceSum].value();
   Measures& m = measures_;
-  m.contacts = static_cast<int>(pipe_->contacts().size());
-  m.wallContacts = static_cast<int>(pipe_->wallContacts().size());
-  m.slidingContacts = sliding_;
-  m.grains = pipe_->stats().bodies;
-  m.meanResultant = total.free > 0 ? total.resultant / total.free : 0.0;
-  m.meanContactForce = nc > 0 ? forceSum_ / nc : 0.0;
+  m.contacts = static_cast<int>(counts_[kContacts]);
+  m.wallContacts = static_cast<int>(counts_[kWallContacts]);
+  m.slidingContacts = static_cast<int>(counts_[kSliding]);
+  m.grains = static_cast<int>(counts_[kGrains]);
+  m.meanResultant = counts_[kFree] > 0 ? global_[kResultant].value() / static_cast<double>(counts_[kFree]) : 0.0;
+  m.meanContactForce = nc > 0 ? forceSum / static_cast<double>(nc) : 0.0;
   m.unbalanced = m.meanContactForce > 0.0 ? m.meanResultant / m.meanContactForce : std::numeric_limits<double>::infinity();
 }
 

@@ -180,17 +180,17 @@ TEST_F(BrokenCheckpoint, ForeignFile) {
 TEST_F(BrokenCheckpoint, OtherVersion) {
   auto b = bytes;
   b[std::string(checkpointMagic).size()] = 7;  // the version's low byte
-  EXPECT_NE(message(b, "version.ckpt").find("written by format version 7, this build reads version 5"), std::string::npos);
+  EXPECT_NE(message(b, "version.ckpt").find("written by format version 7, this build reads version 6"), std::string::npos);
 }
 
 TEST_F(BrokenCheckpoint, OlderVersionsAreRefusedAsSuch) {
   // Version 1 (one runner state per command), 2 (walls without vibration), 3 (forces without the
-  // weight flag, reports without h0) and 4 (no shear model, contacts without their ks) cannot be read
-  // by this build: it says so.
-  for (int v : {1, 2, 3, 4}) {
+  // weight flag, reports without h0), 4 (no shear model, contacts without their ks) and 5 (no skin of
+  // runs over processes) cannot be read by this build: it says so.
+  for (int v : {1, 2, 3, 4, 5}) {
     auto b = bytes;
     b[std::string(checkpointMagic).size()] = static_cast<char>(v);
-    EXPECT_NE(message(b, "old.ckpt").find("written by format version " + std::to_string(v) + ", this build reads version 5"),
+    EXPECT_NE(message(b, "old.ckpt").find("written by format version " + std::to_string(v) + ", this build reads version 6"),
               std::string::npos);
   }
 }

@@ -21,6 +21,7 @@
 #include "ballast/solver/bodies.hpp"
 #include "ballast/solver/contact_law.hpp"
 #include "ballast/solver/crushing.hpp"
+#include "ballast/solver/distribution.hpp"
 #include "ballast/solver/energy.hpp"
 #include "ballast/solver/integrate.hpp"
 #include "ballast/solver/material.hpp"
@@ -29,6 +30,7 @@
 #include "ballast/solver/time_function.hpp"
 #include "ballast/solver/walls.hpp"
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -46,6 +48,9 @@ struct SimulationOptions {
   double damping = 0.3;     // Cundall's local damping coefficient
   int threads = 1;
   double margin = -1.0;     // broad-phase box margin, m; < 0: 1 % of the mean grain bounding radius
+  // Of a run over several processes (distribution.hpp): how far a grain may move before the grains are
+  // handed over again, m; < 0: a quarter of the mean grain bounding radius. Speed only, never the bits.
+  double skin = -1.0;
   contact::NarrowOptions narrow;
   ShearModel shearModel = ShearModel::Paper;
   // The area model's ks / (kn A_c): Mindlin's ratio of tangential to normal contact stiffness,
@@ -192,6 +197,28 @@ class Simulation {
   double shapeVolume(int shape) const { return shapeVolume_[shape]; }  // m^3
   const SimulationOptions& options() const { return options_; }
 
+  // --- runs over several processes (distribution.hpp) ---
+  // From the next step on, this simulation is one process's part of a run: `d` decides which grains it
+  // owns and holds, and sums across processes (nullptr: a run of one again; `d` must outlive its use).
+  void setDistribution(Distribution* d);
+  Distribution* distribution() const { return dist_; }
+  bool owns(int id) const { return owned_.empty() || owned_[id] != 0; }
+  // The contacts of the last step whose grain b this process owns (a grain pair's b, a wall contact's
+  // grain), with their histories: pairs by key, then wall contacts by (wall, grain).
+  void ownedContacts(std::vector<CarriedState>& out) const;
+  // Hands grains over: this process owns the grains marked in `owned` (by id) and holds `held` (ascending
+  // ids, alive, including the owned ones) from now on. Grains it starts to hold take their contacts from
+  // `carried` (every process's ownedContacts, in that order), so that they continue with the same bits.
+  // Contacts that end because a grain is no longer held here are no energy of this process's.
+  void repartition(std::vector<std::uint8_t> owned, std::span<const int> held, std::span<const CarriedState> carried);
+  // The bodies, for the distribution to write the ghosts' and the gathered grains' motion.
+  Bodies& exchangedBodies() { return state_.bodies; }
+  // Makes every grain's state current on this process (a collective call of every process; nothing
+  // without a distribution): before outputs that read all the bodies.
+  void synchronize() {
+    if (dist_) dist_->gather(*this);
+  }
+
   // --- checkpoints ---
   // Everything the next step depends on: the shapes, the options, the state, the pipeline's carried
   // state and the measures of the last step (a stop condition reads them before the next step).
@@ -231,11 +258,24 @@ class Simulation {
   // Scratch of the step, sized once and reused.
   std::vector<ContactForce> forces_;
   std::vector<Vec3> bodyForce_, bodyTorque_;
-  std::vector<IntegrationSums> blocks_;
+  // The energies and force norms of the contacts whose body b a grain is, summed in contact order: the
+  // same on any split of the contacts, since a grain's contacts are all where the grain is.
+  struct BodyContactSums {
+    double elasticN = 0, elasticS = 0, winkler = 0, capped = 0, friction = 0, stiffness = 0, forceSum = 0;
+  };
+  std::vector<BodyContactSums> bodyContact_;
+  // The step's global sums, exact (step.cpp lists them): one set per worker, merged into global_ with
+  // the ended contacts' energies and the walls' forces, then summed across processes.
+  struct WorkerSums {
+    std::array<ExactSum, 7> contact;  // the BodyContactSums fields, in their order
+    IntegrationSums integration;
+  };
+  std::vector<WorkerSums> workerSums_;
+  std::vector<ExactSum> global_;
+  std::vector<std::int64_t> counts_;
+  Distribution* dist_ = nullptr;
+  std::vector<std::uint8_t> owned_;  // by id; empty: every grain
   std::vector<geom::Mat3> stress_;  // the crush stage's grain stresses
-  // Accumulated contact sums of this step, read by the measures.
-  double forceSum_ = 0.0;
-  int sliding_ = 0;
   Measures measures_;
   StageTimes last_, total_;
   bool prepared_ = false;

@@ -1,0 +1,45 @@
+// How a Simulation takes part in a run over several processes, each owning some grains (it integrates
+// them and counts their contacts in the global sums) and holding ghost copies of their neighbours (so
+// that it finds every contact of the grains it owns by itself). The solver knows nothing of MPI: the
+// parallel library implements this (parallel/partition.hpp); without one a simulation owns every grain.
+//
+// A grain's contacts are found, in the same order and with the same bits, wherever the grain and its
+// partners are held; every per-grain sum runs over a grain's contacts in contact order, and every global
+// sum is exact (ExactSum), so an owner's results do not depend on how the grains are split.
+#pragma once
+
+#include "ballast/base/exact_sum.hpp"
+#include "ballast/contact/pipeline.hpp"
+#include "ballast/solver/contact_law.hpp"
+
+#include <cstdint>
+#include <span>
+
+namespace ballast::solver {
+
+class Simulation;
+
+// A contact as one step carries it to the next, with its shear history: what a process that starts to
+// hold the contact's grains needs to continue it with the same bits.
+struct CarriedState {
+  contact::CarriedContact contact;
+  ContactHistory history;
+};
+
+class Distribution {
+ public:
+  virtual ~Distribution() = default;
+  // At the start of every step, before detection: may hand grains over (Simulation::repartition).
+  virtual void beforeDetect(Simulation& sim) = 0;
+  // The step's global sums and counts, this process's terms in, every process's total out.
+  virtual void reduce(Simulation& sim, std::span<ExactSum> sums, std::span<std::int64_t> counts) = 0;
+  // After integration: the ghosts' motion from their owners.
+  virtual void afterIntegrate(Simulation& sim) = 0;
+  // Every grain's state current on every process (before anything reads all the bodies).
+  virtual void gather(Simulation& sim) = 0;
+  // Whether any process was asked to stop (a signal), as of the last step's sums: so that all stop at
+  // the same step.
+  virtual bool interrupted() const = 0;
+};
+
+}  // namespace ballast::solver
