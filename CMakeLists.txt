@@ -32,7 +32,7 @@ find_package(Threads REQUIRED)
 set(BALLAST_LIBRARIES "" CACHE STRING "Library folders to build, in dependency order (empty: all)")
 set(BALLAST_BUILD_LIBRARIES ${BALLAST_LIBRARIES})
 if(NOT BALLAST_BUILD_LIBRARIES)
-  set(BALLAST_BUILD_LIBRARIES base plot geom shapegen contact parallel solver io run python apps)
+  set(BALLAST_BUILD_LIBRARIES base plot geom shapegen contact solver parallel io run python apps)
 endif()
 # The Python module (python/) links the static libraries into a shared object: they are compiled as
 # position-independent code then (it changes no result: the same instructions' arithmetic, relocated).

@@ -11,4 +11,4 @@ add_executable(ballast
   cmd_plot.cpp
   run_args.cpp
 )
-target_link_libraries(ballast PRIVATE ballast::run ballast::plot ballast::io ballast::geom CLI11::CLI11 ballast_warnings)
+target_link_libraries(ballast PRIVATE ballast::run ballast::parallel ballast::plot ballast::io ballast::geom CLI11::CLI11 ballast_warnings)

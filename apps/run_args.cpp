@@ -2,7 +2,15 @@
 
 #include "interrupt.hpp"
 
+#include "ballast/parallel/comm.hpp"
+#include "ballast/parallel/partition.hpp"
+
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <span>
+#include <vector>
+#include <exception>
 
 namespace ballast::apps {
 
@@ -31,11 +39,59 @@ void applyRunArgs(const CLI::App& cmd, const RunArgs& a, run::RunRequest& q) {
   q.interrupt = interruptFlag();
 }
 
+namespace {
+
+// The processes of this run: more than one when started by OpenMPI's mpirun (which sets
+// OMPI_COMM_WORLD_SIZE); MPI is not started otherwise, so a plain run behaves as it always has.
+bool startedByMpirun() {
+  const char* size = std::getenv("OMPI_COMM_WORLD_SIZE");
+  return size && std::atoi(size) > 1;
+}
+
+}  // namespace
+
 int runAndReport(run::RunRequest& q) {
   installInterruptHandlers();
-  const run::RunOutcome r = run::execute(q);
+  if (!startedByMpirun()) return report(q, run::execute(q));
+  // One process's part of a run over several: rank 0 writes the files. A failure on any process stops
+  // them all with its message (the others would wait for it forever).
+  const parallel::Comm& comm = parallel::Comm::world();
+  parallel::PartitionOptions o;
+  o.interrupt = q.interrupt;
+  parallel::Partition part(comm, o);
+  q.distribution = &part;
+  q.writes = comm.rank() == 0;
+  try {
+    const run::RunOutcome r = run::execute(q);
+    // What the decomposition cost, per process (docs/parallel.md reads these lines).
+    const parallel::PartitionStats& s = part.stats();
+    const std::int64_t mine[4] = {s.handOvers, s.owned, s.ghosts, s.bytesPerStep};
+    std::vector<std::byte> all;
+    comm.allGather(std::as_bytes(std::span(mine)), all);
+    if (comm.rank() == 0 && q.progress) {
+      std::vector<std::int64_t> v(all.size() / sizeof(std::int64_t));
+      std::memcpy(v.data(), all.data(), all.size());
+      std::fprintf(q.progress, "over %d processes: %lld hand-overs of grains; at the last, per process:", comm.size(),
+                   static_cast<long long>(v[0]));
+      for (int p = 0; p < comm.size(); ++p)
+        std::fprintf(q.progress, "%s %lld owned + %lld ghosts, %lld halo bytes sent per step", p ? ";" : "",
+                     static_cast<long long>(v[4 * p + 1]), static_cast<long long>(v[4 * p + 2]), static_cast<long long>(v[4 * p + 3]));
+      std::fprintf(q.progress, "\n");
+    }
+    return comm.rank() == 0 ? report(q, r) : (r.summary.interrupted ? 128 + *interruptFlag() : 0);
+  } catch (const std::exception& e) {
+    comm.abortAll("ballast " + q.command + ": " + e.what(), 2);
+  }
+}
+
+int report(const run::RunRequest& q, const run::RunOutcome& r) {
   if (!r.summary.interrupted) return 0;
   const int sig = *interruptFlag();
+  if (r.checkpoint.empty()) {
+    std::fprintf(stderr, "ballast %s: interrupted by %s at step %lld (t = %.6g s); no checkpoint (runs over several processes do not write them yet)\n",
+                 q.command.c_str(), signalName(sig).c_str(), static_cast<long long>(r.summary.steps), r.summary.time);
+    return 128 + sig;
+  }
   std::fprintf(stderr,
                "ballast %s: interrupted by %s at step %lld (t = %.6g s); checkpoint written to %s\n"
                "continue with: ballast %s --restart %s\n",

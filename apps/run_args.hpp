@@ -26,6 +26,9 @@ void addRunOptions(CLI::App* cmd, RunArgs& a, const char* defaultCheckpoint);
 void applyRunArgs(const CLI::App& cmd, const RunArgs& a, run::RunRequest& q);
 // Runs the request; an interrupted run prints where its checkpoint went and how to continue it, and
 // gives exit code 128 + signal.
+// Runs the request (under mpirun, as this process's part of a run over several, docs/parallel.md) and
+// reports an interruption; the exit code.
 int runAndReport(run::RunRequest& q);
+int report(const run::RunRequest& q, const run::RunOutcome& r);
 
 }  // namespace ballast::apps

@@ -8,7 +8,8 @@ add_library(ballast_parallel
   src/comm.cpp
   src/ghosts.cpp
   src/halo.cpp
+  src/partition.cpp
 )
 add_library(ballast::parallel ALIAS ballast_parallel)
 target_include_directories(ballast_parallel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(ballast_parallel PUBLIC ballast::contact ballast::base PRIVATE MPI::MPI_CXX ballast_warnings)
+target_link_libraries(ballast_parallel PUBLIC ballast::solver ballast::contact ballast::base PRIVATE MPI::MPI_CXX ballast_warnings)

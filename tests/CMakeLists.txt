@@ -1,3 +1,10 @@
+# The environment of every test under mpirun: as root, OpenMPI needs its two permissions; shared-memory
+# messages are copied through the shared segment, not by cross-process memory reads, which containers
+# and hardened kernels often forbid (OpenMPI then fails large messages); OpenMPI's own allocations at
+# exit are not ours to find, so LeakSanitizer is off (the rest of ASan is on). A process waiting for a
+# message yields its core: three processes share two cores in CI, and spinning ones starve the others.
+set(BALLAST_MPI_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none;OMPI_MCA_mpi_yield_when_idle=1;ASAN_OPTIONS=detect_leaks=0")
+
 # One GoogleTest executable per library, mirroring the folders; each links its library alone.
 foreach(lib IN ITEMS base plot geom shapegen contact parallel solver io run apps)
   if(lib IN_LIST BALLAST_BUILD_LIBRARIES)

@@ -2,7 +2,10 @@
 
 #include <mpi.h>
 
+#include <algorithm>
 #include <array>
+#include <climits>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 
@@ -36,6 +39,42 @@ ExactSum Comm::sum(const ExactSum& local) const {
   std::array<std::int64_t, ExactSum::kWords> total{};
   MPI_Allreduce(words.data(), total.data(), ExactSum::kWords, MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD);
   return ExactSum::fromWords(total);
+}
+
+void Comm::sum(std::span<ExactSum> sums, std::span<std::int64_t> counts) const {
+  if (size_ == 1) return;
+  constexpr size_t kw = ExactSum::kWords;
+  static std::vector<std::int64_t> buffer;  // MPI is called from one thread (FUNNELED)
+  buffer.resize(sums.size() * kw + counts.size());
+  for (size_t k = 0; k < sums.size(); ++k) {
+    const auto w = sums[k].words();
+    std::copy(w.begin(), w.end(), buffer.begin() + static_cast<std::ptrdiff_t>(k * kw));
+  }
+  std::copy(counts.begin(), counts.end(), buffer.begin() + static_cast<std::ptrdiff_t>(sums.size() * kw));
+  MPI_Allreduce(MPI_IN_PLACE, buffer.data(), static_cast<int>(buffer.size()), MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD);
+  for (size_t k = 0; k < sums.size(); ++k)
+    sums[k] = ExactSum::fromWords(std::span<const std::int64_t, kw>(buffer.data() + k * kw, kw));
+  std::copy(buffer.begin() + static_cast<std::ptrdiff_t>(sums.size() * kw), buffer.end(), counts.begin());
+}
+
+void Comm::allGather(std::span<const std::byte> mine, std::vector<std::byte>& all) const {
+  if (size_ == 1) {
+    all.assign(mine.begin(), mine.end());
+    return;
+  }
+  if (mine.size() > static_cast<size_t>(INT32_MAX)) abortAll("allGather: more than 2 GB from one process", 2);
+  std::vector<int> sizes(static_cast<size_t>(size_)), offsets(static_cast<size_t>(size_));
+  const int n = static_cast<int>(mine.size());
+  MPI_Allgather(&n, 1, MPI_INT, sizes.data(), 1, MPI_INT, MPI_COMM_WORLD);
+  std::int64_t total = 0;
+  for (int r = 0; r < size_; ++r) {
+    if (total > INT32_MAX) abortAll("allGather: more than 2 GB in all", 2);
+    offsets[static_cast<size_t>(r)] = static_cast<int>(total);
+    total += sizes[static_cast<size_t>(r)];
+  }
+  if (total > INT32_MAX) abortAll("allGather: more than 2 GB in all", 2);
+  all.resize(static_cast<size_t>(total));
+  MPI_Allgatherv(mine.data(), n, MPI_BYTE, all.data(), sizes.data(), offsets.data(), MPI_BYTE, MPI_COMM_WORLD);
 }
 
 void Comm::barrier() const { MPI_Barrier(MPI_COMM_WORLD); }

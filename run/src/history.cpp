@@ -87,6 +87,12 @@ void History::record(const solver::Simulation& sim, int stage) {
   text_ += '\n';
 }
 
+bool History::readsGrains() const {
+  for (const SceneColumn& c : columns_)
+    if (c.kind >= SceneColumn::Kind::GrainX) return true;
+  return false;
+}
+
 void History::write(const std::string& path) const {
   writeFileAtomically(path, [&](std::ostream& o) { o << text_; });
 }

@@ -225,7 +225,7 @@ class Runner {
   const std::string& historyText() const { return history_->text(); }
 
   void flushHistory() {
-    if (!scene_.output.history.empty()) history_->write(out_ + "/" + scene_.output.history);
+    if (control_.writes && !scene_.output.history.empty()) history_->write(out_ + "/" + scene_.output.history);
   }
 
   // A checkpoint of the state between two steps.
@@ -253,6 +253,12 @@ class Runner {
   RunView view() const {
     return {scene_, *sim_, out_, stage_, origin_.time, finished_, fills_, wallBefore_ + secondsSince(started_), restarted_,
             overriddenBy_, logFn_};
+  }
+
+  // A history row; columns of single grains need them current here (a run over processes holds a part).
+  void record(int k) {
+    if (history_->readsGrains()) sim_->synchronize();
+    history_->record(*sim_, k);
   }
 
   void snapshot() {
@@ -305,7 +311,7 @@ class Runner {
       line += format(", wall '%s' enters at (%.6g, %.6g, %.6g) m", scene_.walls[w].spec.name.c_str(), p.x(), p.y(), p.z());
     }
     log_->line(line);
-    if (k == 0 && sim.stepCount() == 0) history_->record(sim, k);
+    if (k == 0 && sim.stepCount() == 0) record(k);
     if (report_) report_->stageStarted(view());
     if (st.snapshotStart) snapshot();
   }
@@ -329,7 +335,7 @@ class Runner {
     const auto w0 = Clock::now();
     const std::int64_t s0 = sim_->stepCount();
     const solver::StopReason reason = sim_->run(stop, [&](const solver::Simulation& s) {
-      if (s.stepCount() % every == 0) history_->record(s, k);
+      if (s.stepCount() % every == 0) record(k);
       if (report_) report_->afterStep(view());
       const double t = s.time() - origin_.time;
       bool shot = scene_.output.vtuEvery > 0 && s.stepCount() % scene_.output.vtuEvery == 0;
@@ -347,7 +353,9 @@ class Runner {
         if (stop.time > 0) line += format(", ETA <= %.0f s", (stop.time - t) / s.dt() / rate);
         log_->line(line);
       }
-      const bool interrupted = control_.interrupt && *control_.interrupt != 0;
+      // Of a run over processes, all stop at the step where any was interrupted.
+      const bool interrupted = control_.distribution ? control_.distribution->interrupted()
+                                                     : control_.interrupt && *control_.interrupt != 0;
       if (!control_.checkpoint.empty() &&
           (interrupted || (control_.checkpointEvery > 0 && s.stepCount() % control_.checkpointEvery == 0) ||
            (control_.checkpointMinutes > 0.0 && secondsSince(lastCheckpoint_) >= 60.0 * control_.checkpointMinutes))) {
@@ -370,7 +378,7 @@ class Runner {
   void endStage(int k, solver::StopReason reason) {
     const SceneStage& st = scene_.stages[k];
     solver::Simulation& sim = *sim_;
-    if (sim.stepCount() % scene_.output.every != 0) history_->record(sim, k);
+    if (sim.stepCount() % scene_.output.every != 0) record(k);
     StageRecord rec;
     rec.name = st.name;
     rec.simulatedTime = sim.time() - origin_.time;
@@ -412,7 +420,8 @@ class Runner {
   void finish() {
     solver::Simulation& sim = *sim_;
     if (scene_.output.vtuEvery > 0 && sim.stepCount() % scene_.output.vtuEvery != 0) snapshot();
-    if (!scene_.output.final.empty()) {
+    sim.synchronize();
+    if (control_.writes && !scene_.output.final.empty()) {
       std::vector<io::YadePolyhedron> polys;
       const solver::Bodies& b = sim.bodies();
       for (int i = 0; i < b.size(); ++i)
@@ -524,9 +533,10 @@ std::unique_ptr<Session> Session::start(Scene scene, const std::string& outDir, 
   // Everything that can be refused is checked before the folder is made.
   const auto t0 = Clock::now();
   BuiltScene built = buildSimulationTakingShapes(scene, threads);  // the run reads the simulation's shapes
+  built.sim->setDistribution(control.distribution);
   const double buildSeconds = secondsSince(t0);
-  prepareFolder(outDir, scene);
-  auto log = std::make_unique<Log>(control.progress, scene.output.log.empty() ? "" : outDir + "/" + scene.output.log, false);
+  if (control.writes) prepareFolder(outDir, scene);
+  auto log = std::make_unique<Log>(control.progress, scene.output.log.empty() || !control.writes ? "" : outDir + "/" + scene.output.log, false);
   log->line(format("ballast %s: scene %s%s: %d grains, %zu shapes, %d walls, %zu stages, %d thread(s); output in %s",
                    control.command.c_str(), scene.file.c_str(), overridesText(scene.overrides).c_str(), built.sim->bodies().size(),
                    built.sim->shapes().size(), built.sim->wallCount(), scene.stages.size(), built.sim->options().threads,

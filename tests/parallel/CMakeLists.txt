@@ -7,15 +7,11 @@ add_executable(parallel_tests
 target_link_libraries(parallel_tests PRIVATE ballast::parallel GTest::gtest_main ballast_warnings)
 gtest_discover_tests(parallel_tests DISCOVERY_TIMEOUT 60)
 
-# Under mpirun: exact sums and the halo exchange across 1, 2 and 3 processes, and a failure that stops them all. As root,
-# OpenMPI needs its two permissions; three processes on two cores need --oversubscribe. OpenMPI's own
-# allocations at exit are not ours to find: LeakSanitizer is off for these (the rest of ASan is on).
-# Shared-memory messages are copied through the shared segment, not by cross-process memory reads,
-# which containers and hardened kernels often forbid (OpenMPI then fails large messages).
+# Under mpirun (in BALLAST_MPI_ENV, tests/CMakeLists.txt): exact sums and the halo exchange across 1, 2
+# and 3 processes, and a failure that stops them all; three processes on two cores need --oversubscribe.
 find_package(MPI REQUIRED COMPONENTS CXX)
 add_executable(mpi_check mpi_check.cpp)
 target_link_libraries(mpi_check PRIVATE ballast::parallel ballast_warnings)
-set(BALLAST_MPI_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none;ASAN_OPTIONS=detect_leaks=0")
 foreach(n IN ITEMS 1 2 3)
   add_test(NAME parallel_mpi_sum_${n}
            COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${n} --oversubscribe $<TARGET_FILE:mpi_check> sum)

@@ -10,8 +10,11 @@
 #include "ballast/base/exact_sum.hpp"
 #include "ballast/parallel/halo.hpp"
 
+#include <cstddef>
+#include <cstdint>
 #include <span>
 #include <string>
+#include <vector>
 
 namespace ballast::parallel {
 
@@ -25,6 +28,10 @@ class Comm {
 
   // Every process gets the sum of all processes' terms, with the bits of one serial ExactSum.
   ExactSum sum(const ExactSum& local) const;
+  // The same for many sums and integer counts at once, in place, in one message.
+  void sum(std::span<ExactSum> sums, std::span<std::int64_t> counts) const;
+  // Every process's bytes, concatenated in rank order, on every process.
+  void allGather(std::span<const std::byte> mine, std::vector<std::byte>& all) const;
   void barrier() const;
 
   // The halo exchange: `values` holds `plan.stride` doubles per grain, by id; the plan's own grains

@@ -25,6 +25,10 @@ struct RunRequest {
   double checkpointMinutes = 10.0;
   const volatile std::sig_atomic_t* interrupt = nullptr;
   std::FILE* progress = nullptr;
+  // A run over several processes (`mpirun -n R ballast run`): this process's part and whether it writes
+  // the files. Refused, as not there yet: restarts, checkpoints, snapshots, crushing and reports.
+  solver::Distribution* distribution = nullptr;
+  bool writes = true;
 };
 
 struct RunOutcome {

@@ -20,6 +20,7 @@ class History {
   // Writes the text to `path` (temporary name, then rename); OutputError when it cannot.
   void write(const std::string& path) const;
   const std::string& text() const { return text_; }
+  bool readsGrains() const;  // a column of a single grain
 
  private:
   const std::vector<SceneColumn>& columns_;

@@ -26,6 +26,10 @@ struct RunControl {
   double checkpointMinutes = 0.0;    // > 0: also every this many minutes of wall time
   const volatile std::sig_atomic_t* interrupt = nullptr;  // non-zero: checkpoint after this step and stop
   std::FILE* progress = nullptr;     // progress lines, besides the scene's log file
+  // Of a run over several processes (mpirun): this process's part (solver/distribution.hpp), and whether
+  // this process writes the files (one does: the run's outputs are those of a run of one process).
+  solver::Distribution* distribution = nullptr;
+  bool writes = true;
 };
 
 struct RunSummary {

@@ -1,0 +1,137 @@
+// `mpirun -n R ballast run SCENE` as a user would start it: the history and final grains of 1, 2 and 3
+// processes, with 1 or 2 threads each, byte for byte those of the plain run; grains handed over between
+// processes on the way; a scene asking for what runs over processes cannot do yet refused on every
+// process with exit code 2; a SIGTERM to mpirun stops every process at the same step with 128 + 15.
+#include "run_command.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+using ballast::test::readFile;
+using ballast::test::Result;
+
+std::string work(const std::string& name) {
+  const std::string dir = ::testing::TempDir() + "/mpi-run-cli/" + name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+Result runShell(const std::string& cmd) {
+  Result r;
+  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+  std::array<char, 4096> buf{};
+  while (size_t n = fread(buf.data(), 1, buf.size(), p)) r.out.append(buf.data(), n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+// mpirun with the MPI tests' environment (MPI_ENV: NAME=VALUE,...; tests/CMakeLists.txt).
+std::string mpirun(int processes) {
+  static const bool set = [] {
+    std::stringstream list(MPI_ENV);
+    for (std::string item; std::getline(list, item, ',');) {
+      const size_t eq = item.find('=');
+      setenv(item.substr(0, eq).c_str(), item.substr(eq + 1).c_str(), 1);
+    }
+    return true;
+  }();
+  (void)set;
+  return std::string(MPIEXEC) + " -n " + std::to_string(processes) + " --oversubscribe " + BALLAST_EXE;
+}
+
+// The shipped YADE packing, shortened: settling, then the plate's haversine pulse (~1300 steps).
+std::string writeScene(const std::string& dir, const std::string& extra = "", const std::string& loadTime = "0.004") {
+  std::string scene = readFile(BALLAST_SOURCE_DIR "/examples/yade-packing.toml");
+  scene = std::regex_replace(scene, std::regex("\"\\.\\./data/"), "\"" BALLAST_SOURCE_DIR "/data/");
+  scene = std::regex_replace(scene, std::regex("steps = 1500"), "steps = 400");
+  scene = std::regex_replace(scene, std::regex("time = 0\\.03\n"), "time = " + loadTime + "\n");
+  scene = std::regex_replace(scene, std::regex("start = 0\\.007, duration = 0\\.02"), "start = 0.001, duration = 0.003");
+  scene = std::regex_replace(scene, std::regex("\nevery = 100\n"), "\nevery = 50\n" + extra);
+  // A skin of 0.5 mm: grains are handed over between processes a few times in these 1331 steps.
+  scene = std::regex_replace(scene, std::regex("damping = 0\\.3\n"), "damping = 0.3\nskin = 5e-4\n");
+  const std::string path = dir + "/scene.toml";
+  std::ofstream(path) << scene;
+  return path;
+}
+
+TEST(MpiRunCli, OneTwoAndThreeProcessesGiveTheBytesOfThePlainRun) {
+  const std::string dir = work("bytes");
+  const std::string scene = writeScene(dir);
+  const Result ref = runShell(std::string(BALLAST_EXE) + " run " + scene + " --out " + dir + "/plain --threads 1");
+  ASSERT_EQ(ref.code, 0) << ref.out;
+  const std::string history = readFile(dir + "/plain/history.csv");
+  const std::string final = readFile(dir + "/plain/final.txt");
+  ASSERT_GT(std::count(history.begin(), history.end(), '\n'), 20);
+  for (const auto& [processes, threads] : {std::pair{1, 1}, {2, 1}, {2, 2}, {3, 1}}) {
+    const std::string out = dir + "/r" + std::to_string(processes) + "t" + std::to_string(threads);
+    const Result r = runShell(mpirun(processes) + " run " + scene + " --out " + out + " --threads " + std::to_string(threads));
+    ASSERT_EQ(r.code, 0) << r.out;
+    EXPECT_EQ(readFile(out + "/history.csv"), history) << processes << " processes, " << threads << " threads";
+    EXPECT_EQ(readFile(out + "/final.txt"), final) << processes << " processes, " << threads << " threads";
+    if (processes == 1) continue;
+    // The grains were really split, and handed over again as they moved.
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(r.out, m, std::regex("over (\\d) processes: (\\d+) hand-overs"))) << r.out;
+    EXPECT_EQ(std::stoi(m[1]), processes);
+    EXPECT_GE(std::stoi(m[2]), 2) << r.out;
+    // One process writes: the run folder holds the files of one run.
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n') > 0, true);
+    EXPECT_EQ(r.out.find("done:"), r.out.rfind("done:")) << "every process printed its progress:\n" << r.out;
+  }
+}
+
+TEST(MpiRunCli, WhatRunsOverProcessesCannotDoYetIsRefusedByEveryProcess) {
+  const std::string dir = work("refused");
+  const std::string scene = writeScene(dir, "vtu_every = 100\n");
+  const Result r = runShell(mpirun(2) + " run " + scene + " --out " + dir + "/out");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("[output] vtu_every: not available in runs over several processes yet"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("ballast: rank "), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir + "/out/history.csv"));
+  const Result c = runShell(mpirun(2) + " run " + writeScene(dir) + " --checkpoint-every 10 --out " + dir + "/out2");
+  EXPECT_EQ(c.code, 2) << c.out;
+  EXPECT_NE(c.out.find("runs over several processes do not write checkpoints yet"), std::string::npos) << c.out;
+}
+
+TEST(MpiRunCli, SigtermToMpirunStopsEveryProcessAtTheSameStep) {
+  const std::string dir = work("sigterm");
+  const std::string scene = writeScene(dir, "", "0.03");  // the loading stage takes ~7 000 steps
+  const Result ref = runShell(std::string(BALLAST_EXE) + " run " + scene + " --out " + dir + "/plain --threads 1");
+  ASSERT_EQ(ref.code, 0) << ref.out;
+  mpirun(1);  // the environment
+  const std::string log = dir + "/mpirun.log";
+  const pid_t pid = fork();
+  if (pid == 0) {
+    FILE* f = std::fopen(log.c_str(), "w");
+    if (f) dup2(fileno(f), 1), dup2(fileno(f), 2);
+    execl(MPIEXEC, MPIEXEC, "-n", "2", "--oversubscribe", BALLAST_EXE, "run", scene.c_str(), "--out", (dir + "/out").c_str(),
+          "--threads", "1", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // The history appears when the settling stage ends.
+  ASSERT_TRUE(ballast::test::waitForFile(dir + "/out/history.csv", pid, 300.0)) << readFile(log);
+  kill(pid, SIGTERM);
+  const int code = ballast::test::waitExit(pid);
+  const std::string out = readFile(log);
+  // OpenMPI's mpirun, itself signalled, exits with 1 whatever its processes return (they: 128 + 15).
+  EXPECT_EQ(code, 1) << out;
+  EXPECT_NE(out.find("interrupted by SIGTERM at step"), std::string::npos) << out;
+  EXPECT_NE(out.find("no checkpoint (runs over several processes do not write them yet)"), std::string::npos) << out;
+  // What was written is the plain run's history up to the step both processes stopped at.
+  const std::string part = readFile(dir + "/out/history.csv");
+  const std::string whole = readFile(dir + "/plain/history.csv");
+  ASSERT_FALSE(part.empty());
+  EXPECT_LT(part.size(), whole.size()) << "the run was not interrupted";
+  EXPECT_EQ(whole.substr(0, part.size()), part);
+}
+
+}  // namespace
