@@ -9,9 +9,11 @@
 #include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkUnstructuredGrid.h>
+#include <vtkSmartPointer.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
 #include <cmath>
+#include <filesystem>
 #include <stdexcept>
 
 namespace ballast::io {
@@ -80,7 +82,9 @@ void appendCellValue(VtuMesh& mesh, const std::string& name, std::span<const dou
   mesh.cellData.push_back({name, static_cast<int>(values.size()), {values.begin(), values.end()}});
 }
 
-void writeVtu(const std::string& path, const VtuMesh& mesh) {
+namespace {
+
+vtkSmartPointer<vtkUnstructuredGrid> toGrid(const VtuMesh& mesh) {
   for (const CellArray& a : mesh.cellData)
     if (a.values.size() != static_cast<size_t>(a.components) * mesh.kinds.size())
       throw std::logic_error("cell array " + a.name + " does not have one value per cell");
@@ -90,7 +94,7 @@ void writeVtu(const std::string& path, const VtuMesh& mesh) {
   points->SetNumberOfPoints(static_cast<vtkIdType>(mesh.points.size()));
   for (size_t i = 0; i < mesh.points.size(); ++i)
     points->SetPoint(static_cast<vtkIdType>(i), mesh.points[i].data());
-  vtkNew<vtkUnstructuredGrid> grid;
+  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
   grid->SetPoints(points);
   grid->Allocate(static_cast<vtkIdType>(mesh.kinds.size()));
   std::vector<vtkIdType> ids, stream;
@@ -122,7 +126,13 @@ void writeVtu(const std::string& path, const VtuMesh& mesh) {
     for (size_t i = 0; i < a.values.size(); ++i) arr->SetValue(static_cast<vtkIdType>(i), a.values[i]);
     grid->GetCellData()->AddArray(arr);
   }
+  return grid;
+}
 
+}  // namespace
+
+void writeVtu(const std::string& path, const VtuMesh& mesh) {
+  const vtkSmartPointer<vtkUnstructuredGrid> grid = toGrid(mesh);
   const std::string tmp = temporaryPathFor(path);
   vtkNew<vtkXMLUnstructuredGridWriter> writer;
   writer->SetFileName(tmp.c_str());
@@ -135,6 +145,37 @@ void writeVtu(const std::string& path, const VtuMesh& mesh) {
     throw OutputError("cannot write " + path);
   }
   commitTemporary(tmp, path);
+}
+
+void writePvtuPiece(const std::string& path, const VtuMesh& piece, int index, int pieces) {
+  if (pieces < 1 || index < 0 || index >= pieces) throw std::logic_error("writePvtuPiece: no piece " + std::to_string(index));
+  writeVtu(pvtuPieceName(path, index), piece);
+  if (index != 0) return;
+  // The summary lists every piece by its file name, relative to the summary's folder.
+  writeFileAtomically(path, [&](std::ostream& o) {
+    o << "<?xml version=\"1.0\"?>\n"
+      << "<VTKFile type=\"PUnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\" header_type=\"UInt32\" "
+         "compressor=\"vtkZLibDataCompressor\">\n"
+      << "  <PUnstructuredGrid GhostLevel=\"0\">\n    <PCellData>\n";
+    for (const CellArray& a : piece.cellData)
+      o << "      <PDataArray type=\"Float64\" Name=\"" << a.name << "\" NumberOfComponents=\"" << a.components << "\"/>\n";
+    o << "    </PCellData>\n    <PPoints>\n      <PDataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\"/>\n"
+      << "    </PPoints>\n";
+    for (int k = 0; k < pieces; ++k)
+      o << "    <Piece Source=\"" << std::filesystem::path(pvtuPieceName(path, k)).filename().string() << "\"/>\n";
+    o << "  </PUnstructuredGrid>\n</VTKFile>\n";
+  });
+}
+
+std::string pvtuPieceName(const std::string& path, int index) {
+  const std::string stem = path.substr(0, path.size() - (path.ends_with(".pvtu") ? 5 : 0));
+  return stem + "_" + std::to_string(index) + ".vtu";
+}
+
+void declareCellArray(VtuMesh& mesh, const std::string& name, int components) {
+  for (const CellArray& a : mesh.cellData)
+    if (a.name == name) return;
+  mesh.cellData.push_back({name, components, {}});
 }
 
 }  // namespace ballast::io

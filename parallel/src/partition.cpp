@@ -200,7 +200,11 @@ void Partition::afterIntegrate(solver::Simulation& sim) {
 }
 
 void Partition::gather(solver::Simulation& sim) {
-  if (!built_ || comm_.size() == 1) return;
+  if (!built_) {  // before the first step (a snapshot of the start): the grains are split now
+    handOver(sim);
+    return;
+  }
+  if (comm_.size() == 1) return;
   solver::Bodies& b = sim.exchangedBodies();
   mine_.clear();
   double v[kStride];

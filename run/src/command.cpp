@@ -83,12 +83,7 @@ void refuseOverProcesses(const Scene& scene) {
     throw InputError(scene.file, 0, what + ": not available in runs over several processes yet (run it without mpirun)");
   };
   if (scene.crushing.criterion != solver::CrushingOptions::Criterion::None) refuse("[crushing]");
-  if (scene.report.kind != SceneReport::Kind::None) refuse("[report]");
-  if (scene.output.vtuEvery > 0) refuse("[output] vtu_every");
   if (!scene.output.fragments.empty()) refuse("[output] fragments");
-  for (const SceneStage& st : scene.stages)
-    if (st.snapshotStart || st.snapshotEnd || !st.snapshotTimes.empty() || st.snapshotEvery > 0)
-      refuse("stage '" + st.name + "' snapshots");
 }
 
 }  // namespace

@@ -173,6 +173,7 @@ class Runner {
     if (resuming_) history_.emplace(scene_.output.columns, std::move(historyText_));
     else history_.emplace(scene_.output.columns);
     series_.emplace(out_, scene_.output.vtuPrefix);
+    if (control_.distribution) series_->setPiece(control_.distribution->part(), control_.distribution->parts());
     if (resuming_) {
       series_->resume(snapshotTimes_, drawing_);
       log_->line(format("resumed at step %lld, t = %.6g s, in stage %d '%s' (%d thread(s))",
@@ -181,7 +182,7 @@ class Runner {
       if (replacedNow_)
         log_->line("scene from here on replaced by " + overriddenBy_ + " (the run now differs from an uninterrupted one)");
     } else {
-      if (scene_.output.vtuEvery > 0) series_->write(*sim_);  // the start, before the first stage's changes
+      if (scene_.output.vtuEvery > 0) snapshot();  // the start, before the first stage's changes
       beginStage(stage_);
     }
   }
@@ -264,7 +265,8 @@ class Runner {
   void snapshot() {
     // Stage and periodic snapshots may fall on the same step: one file each time.
     if (!series_->times().empty() && series_->times().back() == sim_->time()) return;
-    series_->write(*sim_);
+    sim_->synchronize();  // the walls are drawn to all the grains; pieces are of the grains' owners
+    series_->write(*sim_, [this] { sim_->synchronize(); });  // every process's pieces are written
   }
 
   void beginStage(int k) {
@@ -413,6 +415,7 @@ class Runner {
       split += format(" %s %.3f,", solver::stageName(static_cast<solver::Stage>(s)), ms * rec.times.seconds[s]);
     split += format(" recording and output %.3f", ms * (rec.wallSeconds - rec.times.total()));
     log_->line(split);
+    sim.synchronize();  // the report may read every grain
     if (report_) report_->stageEnded(view());
     if (st.snapshotEnd) snapshot();
   }
@@ -429,7 +432,7 @@ class Runner {
       io::writeYadeText(out_ + "/" + scene_.output.final, polys);
     }
     if (!scene_.output.fragments.empty()) writeGrainLibrary(out_ + "/" + scene_.output.fragments, sim, scene_);
-    if (report_) report_->finish(view());
+    if (report_ && control_.writes) report_->finish(view());
     const double wall = wallBefore_ + secondsSince(started_);
     const solver::StageTimes& t = sim.totalTimes();
     const double n = sim.stepCount() > 0 ? static_cast<double>(sim.stepCount()) : 1.0;

@@ -48,8 +48,14 @@ VtuMesh grainsMesh(const solver::Simulation& sim) {
   const std::vector<int> coordination = solver::grainContactCounts(sim);
   const std::vector<geom::Mat3> stress = solver::grainStress(sim);
   VtuMesh m;
+  // A piece of a run over processes names its arrays even without cells (in the order they are filled).
+  if (sim.distribution())
+    for (const auto& [name, components] : {std::pair{"id", 1}, {"parent_id", 1}, {"generation", 1}, {"shape", 1}, {"material", 1},
+                                           {"volume", 1}, {"mass", 1}, {"velocity", 3}, {"angular_velocity", 3},
+                                           {"coordination", 1}, {"stress", 9}})
+      declareCellArray(m, name, components);
   for (int id = 0; id < n; ++id) {
-    if (!b.alive[id]) continue;
+    if (!b.alive[id] || !sim.owns(id)) continue;  // a run over processes: each writes the grains it owns
     const geom::ConvexPolyhedron& shape = sim.shapes()[b.shape[id]];
     const double volume = sim.shapeVolume(b.shape[id]);
     addPolyhedron(m, shape, b.pose[id]);
@@ -73,6 +79,10 @@ VtuMesh grainsMesh(const solver::Simulation& sim) {
 VtuMesh contactsMesh(const solver::Simulation& sim) {
   const solver::Bodies& b = sim.bodies();
   VtuMesh m;
+  if (sim.distribution())
+    for (const auto& [name, components] : {std::pair{"normal_force", 3}, {"normal_force_magnitude", 1}, {"shear_force", 3},
+                                           {"shear_force_magnitude", 1}, {"overlap_volume", 1}, {"sliding", 1}, {"wall", 1}})
+      declareCellArray(m, name, components);
   auto add = [&](const contact::ContactGeometry& c, const solver::ContactForce& f, const Vec3& from, const Vec3& to,
                  bool wall) {
     addLine(m, from, to);
@@ -87,11 +97,13 @@ VtuMesh contactsMesh(const solver::Simulation& sim) {
   };
   const auto contacts = sim.contacts();
   const auto forces = sim.contactForces();
+  // A contact is its grain b's owner's (each process of a run over several writes those).
   for (size_t k = 0; k < contacts.size(); ++k)
-    add(contacts[k], forces[k], b.pose[contacts[k].a].t, b.pose[contacts[k].b].t, false);
+    if (sim.owns(contacts[k].b)) add(contacts[k], forces[k], b.pose[contacts[k].a].t, b.pose[contacts[k].b].t, false);
   const auto wcontacts = sim.wallContacts();
   const auto wforces = sim.wallContactForces();
-  for (size_t k = 0; k < wcontacts.size(); ++k) add(wcontacts[k], wforces[k], b.pose[wcontacts[k].b].t, wcontacts[k].point, true);
+  for (size_t k = 0; k < wcontacts.size(); ++k)
+    if (sim.owns(wcontacts[k].b)) add(wcontacts[k], wforces[k], b.pose[wcontacts[k].b].t, wcontacts[k].point, true);
   return m;
 }
 
@@ -120,34 +132,49 @@ SnapshotSeries::SnapshotSeries(std::string folder, std::string prefix)
       contacts_(folder_ + "/" + prefix_ + "_contacts.pvd"),
       walls_(folder_ + "/" + prefix_ + "_walls.pvd") {}
 
-std::string SnapshotSeries::fileName(const char* dataset, int index) const {
+std::string SnapshotSeries::fileName(const char* dataset, int index, const char* extension) const {
   char number[16];
   std::snprintf(number, sizeof number, "%06d", index);
-  return prefix_ + "_" + dataset + "_" + number + ".vtu";
+  return prefix_ + "_" + dataset + "_" + number + extension;
+}
+
+void SnapshotSeries::setPiece(int piece, int pieces) {
+  piece_ = piece;
+  pieces_ = pieces;
 }
 
 void SnapshotSeries::resume(const std::vector<double>& times, const std::optional<WallDrawing>& drawing) {
   drawing_ = drawing;
+  const char* ext = pieces_ > 1 ? ".pvtu" : ".vtu";
   for (double t : times) {
-    grains_.add(t, fileName("grains", count_));
-    contacts_.add(t, fileName("contacts", count_));
+    grains_.add(t, fileName("grains", count_, ext));
+    contacts_.add(t, fileName("contacts", count_, ext));
     walls_.add(t, fileName("walls", count_));
     times_.push_back(t);
     ++count_;
   }
 }
 
-void SnapshotSeries::write(const solver::Simulation& sim) {
+void SnapshotSeries::write(const solver::Simulation& sim, const std::function<void()>& piecesWritten) {
   if (!drawing_) drawing_ = drawingFor(sim);
-  const std::string g = fileName("grains", count_);
-  const std::string c = fileName("contacts", count_);
+  const bool split = pieces_ > 1;
+  const std::string g = fileName("grains", count_, split ? ".pvtu" : ".vtu");
+  const std::string c = fileName("contacts", count_, split ? ".pvtu" : ".vtu");
   const std::string w = fileName("walls", count_);
-  writeVtu(folder_ + "/" + g, grainsMesh(sim));
-  writeVtu(folder_ + "/" + c, contactsMesh(sim));
-  writeVtu(folder_ + "/" + w, wallsMesh(sim, *drawing_));
-  grains_.add(sim.time(), g);
-  contacts_.add(sim.time(), c);
-  walls_.add(sim.time(), w);
+  if (split) {
+    io::writePvtuPiece(folder_ + "/" + g, grainsMesh(sim), piece_, pieces_);
+    io::writePvtuPiece(folder_ + "/" + c, contactsMesh(sim), piece_, pieces_);
+  } else {
+    writeVtu(folder_ + "/" + g, grainsMesh(sim));
+    writeVtu(folder_ + "/" + c, contactsMesh(sim));
+  }
+  if (piece_ == 0) writeVtu(folder_ + "/" + w, wallsMesh(sim, *drawing_));
+  if (piecesWritten) piecesWritten();
+  if (piece_ == 0) {  // the collections list a snapshot once every piece of it is written
+    grains_.add(sim.time(), g);
+    contacts_.add(sim.time(), c);
+    walls_.add(sim.time(), w);
+  }
   times_.push_back(sim.time());
   ++count_;
 }

@@ -50,12 +50,14 @@ target_compile_definitions(apps_corpus_tests PRIVATE BALLAST_EXE="$<TARGET_FILE:
 add_dependencies(apps_corpus_tests ballast)
 gtest_discover_tests(apps_corpus_tests DISCOVERY_TIMEOUT 60)
 
-# `mpirun -n R ballast run`: 1, 2 and 3 processes (oversubscribed on small machines) with 1 or 2 threads
-# give the plain run's bytes; refusals stop every process. The environment is the MPI tests' (tests/parallel).
+# `mpirun -n R ballast run` and `ballast oedometer`: 1, 2 and 3 processes (oversubscribed on small
+# machines) with 1 or 2 threads give the plain run's bytes, snapshots as one dataset (read back by VTK);
+# refusals stop every process. The environment is the MPI tests' (tests/parallel).
 find_package(MPI REQUIRED COMPONENTS CXX)
 add_executable(apps_mpi_run_tests test_mpi_run_cli.cpp)
 string(REPLACE ";" "," mpi_env "${BALLAST_MPI_ENV}")
-target_link_libraries(apps_mpi_run_tests PRIVATE GTest::gtest_main ballast_warnings)
+find_package(VTK REQUIRED COMPONENTS IOXML CommonDataModel)
+target_link_libraries(apps_mpi_run_tests PRIVATE ${VTK_LIBRARIES} GTest::gtest_main ballast_warnings)
 target_compile_definitions(apps_mpi_run_tests PRIVATE BALLAST_EXE="$<TARGET_FILE:ballast>"
                            BALLAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MPIEXEC="${MPIEXEC_EXECUTABLE}"
                            MPI_ENV="${mpi_env}")

@@ -2,13 +2,21 @@
 // processes, with 1 or 2 threads each, byte for byte those of the plain run; grains handed over between
 // processes on the way; a scene asking for what runs over processes cannot do yet refused on every
 // process with exit code 2; a SIGTERM to mpirun stops every process at the same step with 128 + 15.
+#include "mini_oedometer.hpp"
 #include "run_command.hpp"
 
 #include <gtest/gtest.h>
 
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkNew.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLPUnstructuredGridReader.h>
+
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <set>
 #include <sstream>
 
 namespace {
@@ -132,6 +140,54 @@ TEST(MpiRunCli, SigtermToMpirunStopsEveryProcessAtTheSameStep) {
   ASSERT_FALSE(part.empty());
   EXPECT_LT(part.size(), whole.size()) << "the run was not interrupted";
   EXPECT_EQ(whole.substr(0, part.size()), part);
+}
+
+// The oedometer (a miniature of the soft preset: deposition, trim, plate, vibration, loading, report,
+// snapshots) on 2 and 3 processes: the same curves, history and grains as the plain run, and each
+// snapshot of the grains one dataset of every kept grain once.
+TEST(MpiRunCli, TheOedometerGivesThePlainRunsCurvesAndOneSnapshotDataset) {
+  const std::string dir = work("oedometer");
+  ballast::test::MiniOedometer m;
+  m.grains = 40;
+  std::string text = ballast::test::miniOedometerScene(m);
+  text.replace(text.find("[simulation]\n"), 13, "[simulation]\nskin = 0.0005\n");  // a few hand-overs
+  const std::string scene = dir + "/mini.toml";
+  std::ofstream(scene) << text;
+  const Result ref = runShell(std::string(BALLAST_EXE) + " oedometer --config " + scene + " --out " + dir + "/plain --threads 1");
+  ASSERT_EQ(ref.code, 0) << ref.out;
+  for (int processes : {2, 3}) {
+    const std::string out = dir + "/r" + std::to_string(processes);
+    const Result r = runShell(mpirun(processes) + " oedometer --config " + scene + " --out " + out + " --threads 1");
+    ASSERT_EQ(r.code, 0) << r.out;
+    for (const char* f : {"load_displacement.csv", "stress_volume.csv", "history.csv", "final.txt"})
+      EXPECT_EQ(readFile(out + "/" + f), readFile(dir + "/plain/" + f)) << f << ", " << processes << " processes";
+    std::smatch hand;
+    ASSERT_TRUE(std::regex_search(r.out, hand, std::regex("(\\d+) hand-overs"))) << r.out;
+    EXPECT_GE(std::stoi(hand[1]), 2);
+    // The last snapshot of the grains: the .pvtu the collection lists, one piece per process.
+    const std::string pvd = readFile(out + "/oedometer_grains.pvd");
+    std::smatch last;
+    std::string::const_iterator from = pvd.begin();
+    std::string file;
+    while (std::regex_search(from, pvd.end(), last, std::regex("file=\"([^\"]+)\""))) file = last[1], from = last.suffix().first;
+    ASSERT_TRUE(file.ends_with(".pvtu")) << pvd;
+    vtkNew<vtkXMLPUnstructuredGridReader> reader;
+    reader->SetFileName((out + "/" + file).c_str());
+    reader->Update();
+    EXPECT_EQ(reader->GetNumberOfPieces(), processes);
+    vtkUnstructuredGrid* g = reader->GetOutput();
+    std::smatch keptMatch;
+    const std::string summary = readFile(out + "/summary.json");
+    ASSERT_TRUE(std::regex_search(summary, keptMatch, std::regex("\"grains_kept\": (\\d+)"))) << summary;
+    const int kept = std::stoi(keptMatch[1]);
+    ASSERT_GT(kept, 5);
+    ASSERT_EQ(g->GetNumberOfCells(), kept);
+    vtkDataArray* id = g->GetCellData()->GetArray("id");
+    ASSERT_NE(id, nullptr);
+    std::set<double> ids;
+    for (vtkIdType c = 0; c < g->GetNumberOfCells(); ++c) ids.insert(id->GetTuple1(c));
+    EXPECT_EQ(static_cast<int>(ids.size()), kept) << "every grain once";
+  }
 }
 
 }  // namespace

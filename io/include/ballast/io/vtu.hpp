@@ -43,8 +43,20 @@ inline void appendCellValue(VtuMesh& mesh, const std::string& name, double value
   appendCellValue(mesh, name, std::span<const double>(&value, 1));
 }
 
+// An empty array (a mesh with no cells still names its arrays, for a .pvtu piece).
+void declareCellArray(VtuMesh& mesh, const std::string& name, int components);
+
 // Throws OutputError when the file cannot be written; a data array whose length does not match the
 // cell count is a programming error (std::logic_error).
 void writeVtu(const std::string& path, const VtuMesh& mesh);
+
+// One piece of a dataset written in `pieces` pieces by as many processes: piece `index` goes to
+// pvtuPieceName(path, index) as a .vtu, and piece 0's writer also writes the summary `path` (VTK's
+// .pvtu), which lists every piece and piece 0's arrays: all pieces must have the same arrays
+// (declareCellArray for an empty one). ParaView and VTK's parallel reader open the .pvtu as one
+// dataset. (VTK's own parallel writer lists the other processes' pieces only through VTK's MPI
+// controller, which would bring MPI into this library; the summary is a few lines of XML.)
+void writePvtuPiece(const std::string& path, const VtuMesh& piece, int index, int pieces);
+std::string pvtuPieceName(const std::string& path, int index);  // PATH without .pvtu + "_INDEX.vtu"
 
 }  // namespace ballast::io

@@ -46,6 +46,8 @@ class Partition final : public solver::Distribution {
   void afterIntegrate(solver::Simulation& sim) override;
   void gather(solver::Simulation& sim) override;
   bool interrupted() const override { return interrupted_; }
+  int part() const override { return comm_.rank(); }
+  int parts() const override { return comm_.size(); }
 
   const PartitionStats& stats() const { return stats_; }
   double skin() const { return skin_; }

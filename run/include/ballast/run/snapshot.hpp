@@ -8,6 +8,7 @@
 //             shear_force_magnitude, overlap_volume, sliding (0/1), wall (0/1)
 //   walls     the cylinder as a surface mesh, planes as thin square boxes (a loading plate looks like
 //             one); cell data: wall (index), force (grains on the wall, N)
+// Of a run over several processes, grains and contacts are .pvtu datasets of one piece per process.
 // Each dataset gets its own .pvd collection with the simulation time as time value, rewritten after
 // every snapshot, so a run opens in ParaView as a time series at any moment.
 #pragma once
@@ -16,6 +17,7 @@
 #include "ballast/io/vtu.hpp"
 #include "ballast/solver/simulation.hpp"
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -43,9 +45,15 @@ class SnapshotSeries {
  public:
   // Files go to `folder` (which must exist): PREFIX_grains_NNNNNN.vtu ... and PREFIX_grains.pvd, etc.
   SnapshotSeries(std::string folder, std::string prefix);
+  // Of a run over `pieces` processes, this process writes piece `piece` of the grains and contacts (the
+  // grains it owns, the contacts of their grain b) as .pvtu pieces; piece 0's process writes the .pvtu
+  // summaries, the walls and the collections. Before the first write.
+  void setPiece(int piece, int pieces);
   // Writes the three datasets of the current state; throws OutputError when a file cannot be written.
   // The walls are drawn to the grains of the first snapshot (drawingFor), the same in every later one.
-  void write(const solver::Simulation& sim);
+  // `piecesWritten` is called once this process's files are written, before the collections list them
+  // (a run over processes waits there for every process's pieces).
+  void write(const solver::Simulation& sim, const std::function<void()>& piecesWritten = {});
   int count() const { return count_; }
   // Simulation times of the snapshots written so far and the wall drawing; resume() takes them back (a
   // restarted run continues the numbering and the collections).
@@ -57,9 +65,9 @@ class SnapshotSeries {
   std::string folder_, prefix_;
   std::optional<WallDrawing> drawing_;
   io::PvdCollection grains_, contacts_, walls_;
-  int count_ = 0;
+  int count_ = 0, piece_ = 0, pieces_ = 1;
   std::vector<double> times_;
-  std::string fileName(const char* dataset, int index) const;
+  std::string fileName(const char* dataset, int index, const char* extension = ".vtu") const;
 };
 
 }  // namespace ballast::run

@@ -35,8 +35,12 @@ class Distribution {
   virtual void reduce(Simulation& sim, std::span<ExactSum> sums, std::span<std::int64_t> counts) = 0;
   // After integration: the ghosts' motion from their owners.
   virtual void afterIntegrate(Simulation& sim) = 0;
-  // Every grain's state current on every process (before anything reads all the bodies).
+  // Every grain's state current on every process (before anything reads all the bodies); before the
+  // first step, the first hand-over of the grains.
   virtual void gather(Simulation& sim) = 0;
+  // This process's index among the run's processes, and their count.
+  virtual int part() const = 0;
+  virtual int parts() const = 0;
   // Whether any process was asked to stop (a signal), as of the last step's sums: so that all stop at
   // the same step.
   virtual bool interrupted() const = 0;
