@@ -24,7 +24,7 @@ void addOedometerCommand(CLI::App& app, int& exitCode) {
       "the scene (scene.toml) and VTU/PVD snapshots (start of loading, maximum load, after unloading) into\n"
       "--out. The scene is checked before any work starts; bad values exit with code 2. SIGINT or SIGTERM\n"
       "writes OUT/restart.ckpt and stops (exit code 128 + signal); --restart continues from it with the same\n"
-      "bits.");
+      "bits. Under `mpirun -n R`: the run split over R processes, with the same curves (docs/parallel.md).");
   auto q = std::make_shared<run::RunRequest>();
   auto a = std::make_shared<RunArgs>();
   std::string presets;

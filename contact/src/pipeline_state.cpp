@@ -102,6 +102,41 @@ void ContactPipeline::restoreState(ByteReader& r) {
   idsDirty_ = true;
 }
 
+void ContactPipeline::saveWhole(ByteWriter& w, std::span<const int> shapeOf, std::span<const std::uint8_t> present,
+                                std::span<const geom::Pose> poses, std::span<const CarriedContact> carried) const {
+  const size_t n = shapeOf.size();
+  w.put<std::uint64_t>(n);
+  for (size_t id = 0; id < n; ++id) {
+    w.put(shapeOf[id]);
+    w.putBool(present[id] != 0);
+    geom::save(w, poses[id]);
+  }
+  w.putVector(std::vector<int>{});  // no removal pending
+  std::uint64_t pairs = 0;
+  for (const CarriedContact& c : carried) pairs += c.isWall ? 0 : 1;
+  w.put(pairs);
+  for (const CarriedContact& c : carried) {
+    if (c.isWall) continue;
+    w.put(c.a), w.put(c.b);
+    w.put(static_cast<std::uint8_t>(geom::SeparationWitness::Kind::None));
+    w.put(-1), w.put(-1);
+    geom::save(w, c.lastCentroid);
+    w.putBool(true);
+    w.put(c.age), w.put(c.shearSlot);
+  }
+  w.put<std::uint64_t>(walls_.size());
+  for (const Wall& wall : walls_) saveWall(w, wall);
+  const size_t nw = walls_.size();
+  std::vector<WallState> states(n * nw);
+  for (const CarriedContact& c : carried)
+    if (c.isWall) states[static_cast<size_t>(c.b) * nw + static_cast<size_t>(c.a)] = {true, c.age, c.shearSlot};
+  w.put<std::uint64_t>(states.size());
+  for (const WallState& s : states) {
+    w.putBool(s.touching);
+    w.put(s.age), w.put(s.shearSlot);
+  }
+}
+
 bool ContactPipeline::shearSlotsBelow(int slots) const {
   for (const Pair& p : pairs_)
     if (p.state.shearSlot < -1 || p.state.shearSlot >= slots) return false;

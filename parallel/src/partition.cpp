@@ -82,21 +82,10 @@ void Partition::handOver(solver::Simulation& sim) {
   const int n = b.size();
   const int parts = comm_.size(), rank = comm_.rank();
 
-  // Every contact's carried state, from the process that owns its grain b.
+  // Every contact's carried state, from the process that owns its grain b. Before the first hand-over
+  // every process holds every grain with its contacts (a fresh scene, or one restored from a checkpoint).
   std::vector<solver::CarriedState> carried;
-  if (built_) {
-    std::vector<solver::CarriedState> own;
-    sim.ownedContacts(own);
-    mine_.clear();
-    for (const solver::CarriedState& s : own) append(mine_, toRecord(s));
-    comm_.allGather(mine_, all_);
-    CarriedRecord r;
-    for (size_t at = 0; at + sizeof r <= all_.size(); at += sizeof r) {
-      std::memcpy(&r, all_.data() + at, sizeof r);
-      carried.push_back(fromRecord(r));
-    }
-    std::sort(carried.begin(), carried.end(), carriedBefore);
-  }
+  if (built_) collectContacts(sim, carried);
 
   // The alive grains, their cost and their bounding spheres.
   std::vector<int> alive;
@@ -174,6 +163,26 @@ void Partition::handOver(solver::Simulation& sim) {
   stats_.bytesPerStep = static_cast<std::int64_t>(plan_.sentGrains() * kStride * sizeof(double));
 }
 
+void Partition::collectContacts(solver::Simulation& sim, std::vector<solver::CarriedState>& carried) {
+  std::vector<solver::CarriedState> own;
+  sim.ownedContacts(own);
+  mine_.clear();
+  for (const solver::CarriedState& s : own) append(mine_, toRecord(s));
+  comm_.allGather(mine_, all_);
+  carried.clear();
+  CarriedRecord r;
+  for (size_t at = 0; at + sizeof r <= all_.size(); at += sizeof r) {
+    std::memcpy(&r, all_.data() + at, sizeof r);
+    carried.push_back(fromRecord(r));
+  }
+  std::sort(carried.begin(), carried.end(), carriedBefore);
+}
+
+void Partition::gatherContacts(solver::Simulation& sim, std::vector<solver::CarriedState>& out) {
+  if (!built_) handOver(sim);  // until then every process would own every contact
+  collectContacts(sim, out);
+}
+
 void Partition::reduce(solver::Simulation& sim, std::span<ExactSum> sums, std::span<std::int64_t> counts) {
   // One message: the sums, the counts, and how many owned grains have moved beyond the skin.
   const solver::Bodies& b = sim.bodies();
@@ -184,10 +193,12 @@ void Partition::reduce(solver::Simulation& sim, std::span<ExactSum> sums, std::s
   counts_.assign(counts.begin(), counts.end());
   counts_.push_back(moved);
   counts_.push_back(options_.interrupt && *options_.interrupt != 0 ? 1 : 0);
+  counts_.push_back(checkpointDue_ ? 1 : 0);
   comm_.sum(sums, counts_);
   std::copy(counts_.begin(), counts_.begin() + static_cast<std::ptrdiff_t>(counts.size()), counts.begin());
   pending_ = counts_[counts.size()] > 0;
   interrupted_ = counts_[counts.size() + 1] > 0;
+  checkpointAgreed_ = counts_[counts.size() + 2] > 0;
 }
 
 void Partition::afterIntegrate(solver::Simulation& sim) {

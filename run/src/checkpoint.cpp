@@ -4,11 +4,20 @@
 
 namespace ballast::run {
 
-void writeCheckpoint(const std::string& path, const std::string& command, const solver::Simulation& sim,
-                     const ByteWriter& runnerState) {
+void writeCheckpoint(const std::string& path, const std::string& command, solver::Simulation& sim,
+                     const ByteWriter& runnerState, bool writes) {
   ByteWriter w;
   w.putString(command);
-  sim.saveState(w);
+  if (solver::Distribution* d = sim.distribution()) {
+    sim.synchronize();
+    std::vector<solver::CarriedState> carried;
+    d->gatherContacts(sim, carried);
+    if (!writes) return;
+    sim.saveGatheredState(w, carried);
+  } else {
+    if (!writes) return;
+    sim.saveState(w);
+  }
   w.putVector(runnerState.bytes());
   io::writeContainer(path, checkpointMagic, checkpointVersion, w);
 }

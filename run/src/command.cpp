@@ -77,15 +77,6 @@ Scene loadOedometerScene(const std::string& path, const SceneOverrides& override
   return parseScene(text, path, std::filesystem::path(path).parent_path().string(), overrides);
 }
 
-// What a run over several processes cannot do yet, named by the scene's field.
-void refuseOverProcesses(const Scene& scene) {
-  auto refuse = [&](const std::string& what) {
-    throw InputError(scene.file, 0, what + ": not available in runs over several processes yet (run it without mpirun)");
-  };
-  if (scene.crushing.criterion != solver::CrushingOptions::Criterion::None) refuse("[crushing]");
-  if (!scene.output.fragments.empty()) refuse("[output] fragments");
-}
-
 }  // namespace
 
 RunOutcome execute(const RunRequest& q) {
@@ -98,10 +89,6 @@ RunOutcome execute(const RunRequest& q) {
   control.distribution = q.distribution;
   control.writes = q.writes;
   RunOutcome outcome;
-  if (q.distribution && !q.restart.empty())
-    throw InputError("command line", 0, "--restart: runs over several processes do not restart from checkpoints yet");
-  if (q.distribution && (q.checkpointEvery > 0 || !q.checkpoint.empty()))
-    throw InputError("command line", 0, "--checkpoint: runs over several processes do not write checkpoints yet");
   if (!q.restart.empty()) {
     if (q.overrides.seed || q.overrides.grains || q.overrides.crushing || q.overrides.noVibration)
       throw InputError("command line", 0,
@@ -136,7 +123,7 @@ RunOutcome execute(const RunRequest& q) {
   if (q.distribution) refuseOverProcesses(scene);
   const std::string out = q.out.empty() ? q.defaultOut : q.out;
   control.checkpoint = q.checkpoint.empty() ? (std::filesystem::path(out) / "restart.ckpt").string() : q.checkpoint;
-  if (q.distribution) control.checkpoint.clear(), control.checkpointMinutes = 0.0;
+
   outcome.checkpoint = control.checkpoint;
   outcome.summary = runScene(scene, out, q.threads, control);
   return outcome;

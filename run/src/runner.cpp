@@ -358,12 +358,18 @@ class Runner {
       // Of a run over processes, all stop at the step where any was interrupted.
       const bool interrupted = control_.distribution ? control_.distribution->interrupted()
                                                      : control_.interrupt && *control_.interrupt != 0;
+      // A checkpoint due by this process's clock; of a run over processes, all write it when any asked.
+      bool timed = control_.checkpointMinutes > 0.0 && secondsSince(lastCheckpoint_) >= 60.0 * control_.checkpointMinutes;
+      if (control_.distribution) {
+        control_.distribution->requestCheckpoint(timed);
+        timed = control_.distribution->checkpointRequested();
+      }
       if (!control_.checkpoint.empty() &&
-          (interrupted || (control_.checkpointEvery > 0 && s.stepCount() % control_.checkpointEvery == 0) ||
-           (control_.checkpointMinutes > 0.0 && secondsSince(lastCheckpoint_) >= 60.0 * control_.checkpointMinutes))) {
+          (interrupted || (control_.checkpointEvery > 0 && s.stepCount() % control_.checkpointEvery == 0) || timed)) {
         checkpoint(control_.checkpoint, stageWallBefore_ + secondsSince(w0), stageTimesBefore_ + (s.totalTimes() - times0),
                    history_->text());
         ++checkpoints_;
+        if (control_.distribution) control_.distribution->requestCheckpoint(false);  // this one is written
       }
       if (interrupted) return false;
       paused = s.stepCount() - s0 >= maxSteps;
@@ -479,7 +485,7 @@ class Runner {
     w.putString(overriddenBy_);
     w.putBool(report_ != nullptr);
     if (report_) report_->saveState(w);
-    writeCheckpoint(path, control_.command, *sim_, w);
+    writeCheckpoint(path, control_.command, *sim_, w, control_.writes);
     lastCheckpoint_ = Clock::now();
   }
 
@@ -532,6 +538,14 @@ std::string overridesText(const SceneOverrides& o) {
 
 }  // namespace
 
+void refuseOverProcesses(const Scene& scene) {
+  auto refuse = [&](const std::string& what) {
+    throw InputError(scene.file, 0, what + ": not available in runs over several processes yet (run it without mpirun)");
+  };
+  if (scene.crushing.criterion != solver::CrushingOptions::Criterion::None) refuse("[crushing]");
+  if (!scene.output.fragments.empty()) refuse("[output] fragments");
+}
+
 std::unique_ptr<Session> Session::start(Scene scene, const std::string& outDir, int threads, const RunControl& control) {
   // Everything that can be refused is checked before the folder is made.
   const auto t0 = Clock::now();
@@ -581,10 +595,14 @@ std::unique_ptr<Session> Session::restart(const std::string& path, const Restart
     scene = parseScene(s.text, s.file, s.baseDir, source.overrides);
   }
   const std::string out = options.outDir.empty() ? originalOut : options.outDir;
-  std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  if (ec) throw OutputError("cannot create " + out + ": " + ec.message());
-  auto log = std::make_unique<Log>(control.progress, scene.output.log.empty() ? "" : out + "/" + scene.output.log, true);
+  if (control.distribution) refuseOverProcesses(scene);
+  if (control.writes) {
+    std::error_code ec;
+    std::filesystem::create_directories(out, ec);
+    if (ec) throw OutputError("cannot create " + out + ": " + ec.message());
+  }
+  c.sim->setDistribution(control.distribution);
+  auto log = std::make_unique<Log>(control.progress, scene.output.log.empty() || !control.writes ? "" : out + "/" + scene.output.log, true);
   log->line(format("ballast %s --restart %s: scene %s%s, written by 'ballast %s'", control.command.c_str(), path.c_str(),
                    source.file.c_str(), overridesText(source.overrides).c_str(), c.command.c_str()));
   auto runner = std::make_unique<Runner>(std::move(scene), std::move(c.sim), out, control, std::move(log));

@@ -98,6 +98,23 @@ Measures restoreMeasures(ByteReader& r) {
 }  // namespace
 
 void Simulation::saveState(ByteWriter& w) const {
+  saveStateWith(w, state_.histories, state_.freeSlots, [&](ByteWriter& o) { pipe_->saveState(o); });
+}
+
+void Simulation::saveGatheredState(ByteWriter& w, std::span<const CarriedState> carried) const {
+  std::vector<ContactHistory> histories;
+  std::vector<contact::CarriedContact> contacts;
+  for (const CarriedState& s : carried) {
+    histories.push_back(s.history);
+    contacts.push_back(s.contact);
+    contacts.back().shearSlot = static_cast<int>(contacts.size()) - 1;
+  }
+  const Bodies& b = state_.bodies;
+  saveStateWith(w, histories, {}, [&](ByteWriter& o) { pipe_->saveWhole(o, b.shape, b.alive, b.pose, contacts); });
+}
+
+void Simulation::saveStateWith(ByteWriter& w, std::span<const ContactHistory> histories, std::span<const int> freeSlots,
+                               const std::function<void(ByteWriter&)>& pipeline) const {
   w.put<std::uint64_t>(shapes_.size());
   for (const geom::ConvexPolyhedron& s : shapes_) geom::save(w, s);
   const SimulationOptions& o = options_;
@@ -126,12 +143,12 @@ void Simulation::saveState(ByteWriter& w) const {
   geom::save(w, b.externalForce), geom::save(w, b.externalTorque);
   w.put<std::uint64_t>(s.walls.size());
   for (const WallBody& wb : s.walls) saveWallBody(w, wb);
-  w.put<std::uint64_t>(s.histories.size());
-  for (const ContactHistory& h : s.histories) {
+  w.put<std::uint64_t>(histories.size());
+  for (const ContactHistory& h : histories) {
     geom::save(w, h.shear), geom::save(w, h.normal), geom::save(w, h.point);
     w.put(h.normalForce), w.put(h.normalEnergy), w.put(h.ks);
   }
-  w.putVector(s.freeSlots);
+  w.putVector(std::vector<int>(freeSlots.begin(), freeSlots.end()));
   saveEnergies(w, s.energy);
   w.putBool(s.started);
   saveCrushing(w, s.crushing);
@@ -139,7 +156,7 @@ void Simulation::saveState(ByteWriter& w) const {
   w.put<std::uint64_t>(s.inherited.size());
   for (const SimulationState::Inherited& e : s.inherited)
     w.put(e.parent), w.put(e.partner), w.putBool(e.wall), w.put(e.normalEnergy), w.put(e.volume);
-  pipe_->saveState(w);
+  pipeline(w);
   saveMeasures(w, measures_);
 }
 

@@ -1,7 +1,9 @@
 // `mpirun -n R ballast run SCENE` as a user would start it: the history and final grains of 1, 2 and 3
 // processes, with 1 or 2 threads each, byte for byte those of the plain run; grains handed over between
 // processes on the way; a scene asking for what runs over processes cannot do yet refused on every
-// process with exit code 2; a SIGTERM to mpirun stops every process at the same step with 128 + 15.
+// process with exit code 2; a SIGTERM to mpirun stops every process at the same step with a checkpoint;
+// a checkpoint of two processes continues on one or three with the same bits; the oedometer's curves
+// and snapshots over processes.
 #include "mini_oedometer.hpp"
 #include "run_command.hpp"
 
@@ -99,15 +101,15 @@ TEST(MpiRunCli, OneTwoAndThreeProcessesGiveTheBytesOfThePlainRun) {
 
 TEST(MpiRunCli, WhatRunsOverProcessesCannotDoYetIsRefusedByEveryProcess) {
   const std::string dir = work("refused");
-  const std::string scene = writeScene(dir, "vtu_every = 100\n");
+  const std::string scene = writeScene(dir, "fragments = \"fragments.lib\"\n");
   const Result r = runShell(mpirun(2) + " run " + scene + " --out " + dir + "/out");
   EXPECT_EQ(r.code, 2) << r.out;
-  EXPECT_NE(r.out.find("[output] vtu_every: not available in runs over several processes yet"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("[output] fragments: not available in runs over several processes yet"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("ballast: rank "), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(dir + "/out/history.csv"));
-  const Result c = runShell(mpirun(2) + " run " + writeScene(dir) + " --checkpoint-every 10 --out " + dir + "/out2");
-  EXPECT_EQ(c.code, 2) << c.out;
-  EXPECT_NE(c.out.find("runs over several processes do not write checkpoints yet"), std::string::npos) << c.out;
+  const Result k = runShell(mpirun(2) + " run " + writeScene(dir) + " --crushing --out " + dir + "/out3");
+  EXPECT_EQ(k.code, 2) << k.out;
+  EXPECT_NE(k.out.find("[crushing]: not available in runs over several processes yet"), std::string::npos) << k.out;
 }
 
 TEST(MpiRunCli, SigtermToMpirunStopsEveryProcessAtTheSameStep) {
@@ -133,18 +135,39 @@ TEST(MpiRunCli, SigtermToMpirunStopsEveryProcessAtTheSameStep) {
   // OpenMPI's mpirun, itself signalled, exits with 1 whatever its processes return (they: 128 + 15).
   EXPECT_EQ(code, 1) << out;
   EXPECT_NE(out.find("interrupted by SIGTERM at step"), std::string::npos) << out;
-  EXPECT_NE(out.find("no checkpoint (runs over several processes do not write them yet)"), std::string::npos) << out;
+  EXPECT_NE(out.find("checkpoint written to " + dir + "/out/restart.ckpt"), std::string::npos) << out;
   // What was written is the plain run's history up to the step both processes stopped at.
   const std::string part = readFile(dir + "/out/history.csv");
   const std::string whole = readFile(dir + "/plain/history.csv");
   ASSERT_FALSE(part.empty());
   EXPECT_LT(part.size(), whole.size()) << "the run was not interrupted";
   EXPECT_EQ(whole.substr(0, part.size()), part);
+  // The checkpoint of two processes continues on one to the plain run's bytes.
+  const Result r = runShell(std::string(BALLAST_EXE) + " run --restart " + dir + "/out/restart.ckpt");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(readFile(dir + "/out/history.csv"), whole);
+  EXPECT_EQ(readFile(dir + "/out/final.txt"), readFile(dir + "/plain/final.txt"));
 }
 
-// The oedometer (a miniature of the soft preset: deposition, trim, plate, vibration, loading, report,
-// snapshots) on 2 and 3 processes: the same curves, history and grains as the plain run, and each
-// snapshot of the grains one dataset of every kept grain once.
+TEST(MpiRunCli, ACheckpointOfTwoProcessesRestartsOnOneAndOnThreeWithTheSameBits) {
+  const std::string dir = work("checkpoint");
+  const std::string scene = writeScene(dir);
+  const Result ref = runShell(std::string(BALLAST_EXE) + " run " + scene + " --out " + dir + "/plain --threads 1");
+  ASSERT_EQ(ref.code, 0) << ref.out;
+  // Checkpoints at steps 500 and 1000 of 1331: the file holds step 1000, in the loading stage.
+  const Result two = runShell(mpirun(2) + " run " + scene + " --out " + dir + "/two --checkpoint-every 500");
+  ASSERT_EQ(two.code, 0) << two.out;
+  for (const auto& [processes, name] : {std::pair{1, "one"}, {3, "three"}}) {
+    const std::string out = dir + "/" + name;
+    const std::string launch = processes == 1 ? std::string(BALLAST_EXE) : mpirun(processes);
+    const Result r = runShell(launch + " run --restart " + dir + "/two/restart.ckpt --out " + out);
+    ASSERT_EQ(r.code, 0) << r.out;
+    EXPECT_NE(r.out.find("resumed at step 1000"), std::string::npos) << r.out;
+    EXPECT_EQ(readFile(out + "/history.csv"), readFile(dir + "/plain/history.csv")) << processes << " processes";
+    EXPECT_EQ(readFile(out + "/final.txt"), readFile(dir + "/plain/final.txt")) << processes << " processes";
+  }
+}
+
 TEST(MpiRunCli, TheOedometerGivesThePlainRunsCurvesAndOneSnapshotDataset) {
   const std::string dir = work("oedometer");
   ballast::test::MiniOedometer m;

@@ -121,6 +121,12 @@ class ContactPipeline {
   // naming the stream when it does not fit the shapes (bad shape, face or edge index, inconsistent
   // sizes, unsorted pairs).
   void restoreState(ByteReader& r);
+  // What saveState would write for a pipeline holding bodies 0..N-1 (`shapeOf`, present where `present`,
+  // fitted at `poses`) with exactly the touching pairs and wall contacts `carried` (pairs sorted by key)
+  // and this pipeline's walls: the whole scene of a run over processes, from what each process owns.
+  // Candidate pairs that do not touch are left out: their states only make the next step faster.
+  void saveWhole(ByteWriter& w, std::span<const int> shapeOf, std::span<const std::uint8_t> present,
+                 std::span<const geom::Pose> poses, std::span<const CarriedContact> carried) const;
   // True when every carried shear slot (pairs and wall contacts) is -1 or below `slots`.
   bool shearSlotsBelow(int slots) const;
 

@@ -45,7 +45,10 @@ class Partition final : public solver::Distribution {
   void reduce(solver::Simulation& sim, std::span<ExactSum> sums, std::span<std::int64_t> counts) override;
   void afterIntegrate(solver::Simulation& sim) override;
   void gather(solver::Simulation& sim) override;
+  void gatherContacts(solver::Simulation& sim, std::vector<solver::CarriedState>& out) override;
   bool interrupted() const override { return interrupted_; }
+  void requestCheckpoint(bool due) override { checkpointDue_ = due; }
+  bool checkpointRequested() const override { return checkpointAgreed_; }
   int part() const override { return comm_.rank(); }
   int parts() const override { return comm_.size(); }
 
@@ -54,11 +57,12 @@ class Partition final : public solver::Distribution {
 
  private:
   void handOver(solver::Simulation& sim);
+  void collectContacts(solver::Simulation& sim, std::vector<solver::CarriedState>& carried);
 
   const Comm& comm_;
   PartitionOptions options_;
   double skin_ = 0.0;
-  bool built_ = false, pending_ = true, interrupted_ = false;
+  bool built_ = false, pending_ = true, interrupted_ = false, checkpointDue_ = false, checkpointAgreed_ = false;
   std::vector<int> owner_;      // by id: the owning process (dead grains: the last owner)
   std::vector<Vec3> anchor_;    // by id: the centroid at the last hand-over
   std::vector<int> ownedIds_;   // this process's, ascending

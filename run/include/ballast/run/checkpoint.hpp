@@ -20,11 +20,15 @@ inline constexpr const char* checkpointMagic = "BALLAST-CHECKPOINT";
 // 3: walls vibrate (a displacement function, its direction and state per wall).
 // 4: a force-driven wall's force may include its weight; the oedometer report keeps its h0.
 // 5: the shear model (paper or area), each contact's ks and the stiffness-change work.
+// 6: the skin of runs over processes.
 inline constexpr std::uint32_t checkpointVersion = 6;
 
 // Throws OutputError when the file cannot be written (the previous file at `path` is then untouched).
-void writeCheckpoint(const std::string& path, const std::string& command, const solver::Simulation& sim,
-                     const ByteWriter& runnerState);
+// Of a run over processes (sim.distribution()), every process calls it: the grains and contacts are
+// gathered, and the process with `writes` writes the whole scene, as a run of one process would: the
+// checkpoint restarts on any number of processes.
+void writeCheckpoint(const std::string& path, const std::string& command, solver::Simulation& sim,
+                     const ByteWriter& runnerState, bool writes = true);
 
 struct Checkpoint {
   std::string file;

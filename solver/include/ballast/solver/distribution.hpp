@@ -14,6 +14,7 @@
 
 #include <cstdint>
 #include <span>
+#include <vector>
 
 namespace ballast::solver {
 
@@ -41,9 +42,15 @@ class Distribution {
   // This process's index among the run's processes, and their count.
   virtual int part() const = 0;
   virtual int parts() const = 0;
+  // Every process's Simulation::ownedContacts, pairs by key then wall contacts by (wall, grain), on
+  // every process (a checkpoint of the whole scene).
+  virtual void gatherContacts(Simulation& sim, std::vector<CarriedState>& out) = 0;
   // Whether any process was asked to stop (a signal), as of the last step's sums: so that all stop at
-  // the same step.
+  // the same step. Likewise whether any asked for a checkpoint before the last step (its clock says one
+  // is due): all write it after the same step.
   virtual bool interrupted() const = 0;
+  virtual void requestCheckpoint(bool due) = 0;
+  virtual bool checkpointRequested() const = 0;
 };
 
 }  // namespace ballast::solver

@@ -223,12 +223,18 @@ class Simulation {
   // Everything the next step depends on: the shapes, the options, the state, the pipeline's carried
   // state and the measures of the last step (a stop condition reads them before the next step).
   void saveState(ByteWriter& w) const;
+  // What saveState writes for the whole scene of a run over processes, from this process (its bodies
+  // gathered: synchronize()) and `carried`, every process's ownedContacts in order: a checkpoint that
+  // restarts on any number of processes, with the same bits.
+  void saveGatheredState(ByteWriter& w, std::span<const CarriedState> carried) const;
   // A simulation in the state that saveState wrote, on `threads` threads (> 0; the bits do not depend
   // on it): it continues with the same bits as the one saved. An InputError naming the stream when the
   // state does not hold together (counts, indices, a pipeline that does not match the bodies).
   static std::unique_ptr<Simulation> restoreState(ByteReader& r, int threads);
 
  private:
+  void saveStateWith(ByteWriter& w, std::span<const ContactHistory> histories, std::span<const int> freeSlots,
+                     const std::function<void(ByteWriter&)>& pipeline) const;
   void prepare();
   void rebuildParams();
   const ContactParams& params(int materialA, int materialB) const {
