@@ -18,7 +18,7 @@ void addRunCommand(CLI::App& app, int& exitCode) {
       "the oedometer's curves and figures). SIGINT or SIGTERM writes a checkpoint and stops (exit code\n"
       "128 + signal); --restart CHECKPOINT continues with the same bits (with a scene file: that scene's\n"
       "stages and outputs from the restart on). Under `mpirun -n R`: the run split over R processes, with\n"
-      "the same bytes, and checkpoints that restart on any number; no crushing there yet (docs/parallel.md).");
+      "the same bytes, and checkpoints that restart on any number of processes (docs/parallel.md).");
   auto q = std::make_shared<run::RunRequest>();
   auto a = std::make_shared<RunArgs>();
   cmd->add_option("scene", q->scene, "Scene file (TOML); with --restart, a scene that replaces the checkpoint's");

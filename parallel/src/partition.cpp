@@ -73,7 +73,9 @@ bool carriedBefore(const solver::CarriedState& x, const solver::CarriedState& y)
 Partition::Partition(const Comm& comm, PartitionOptions options) : comm_(comm), options_(options) {}
 
 void Partition::beforeDetect(solver::Simulation& sim) {
-  if (pending_) handOver(sim);
+  // Grains that split in the last step's crush stage left fragments that every process holds and
+  // none owns yet.
+  if (pending_ || sim.bodies().size() != static_cast<int>(owner_.size())) handOver(sim);
 }
 
 void Partition::handOver(solver::Simulation& sim) {

@@ -120,7 +120,6 @@ RunOutcome execute(const RunRequest& q) {
     }
     scene = parseScene(text, "examples/oedometer/" + q.preset + ".toml (built in)", "", q.overrides);
   }
-  if (q.distribution) refuseOverProcesses(scene);
   const std::string out = q.out.empty() ? q.defaultOut : q.out;
   control.checkpoint = q.checkpoint.empty() ? (std::filesystem::path(out) / "restart.ckpt").string() : q.checkpoint;
 

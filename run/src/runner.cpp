@@ -437,7 +437,7 @@ class Runner {
         if (b.alive[i]) polys.push_back(io::fromPosed(i, sim.shapes()[b.shape[i]], b.pose[i]));
       io::writeYadeText(out_ + "/" + scene_.output.final, polys);
     }
-    if (!scene_.output.fragments.empty()) writeGrainLibrary(out_ + "/" + scene_.output.fragments, sim, scene_);
+    if (control_.writes && !scene_.output.fragments.empty()) writeGrainLibrary(out_ + "/" + scene_.output.fragments, sim, scene_);
     if (report_ && control_.writes) report_->finish(view());
     const double wall = wallBefore_ + secondsSince(started_);
     const solver::StageTimes& t = sim.totalTimes();
@@ -538,14 +538,6 @@ std::string overridesText(const SceneOverrides& o) {
 
 }  // namespace
 
-void refuseOverProcesses(const Scene& scene) {
-  auto refuse = [&](const std::string& what) {
-    throw InputError(scene.file, 0, what + ": not available in runs over several processes yet (run it without mpirun)");
-  };
-  if (scene.crushing.criterion != solver::CrushingOptions::Criterion::None) refuse("[crushing]");
-  if (!scene.output.fragments.empty()) refuse("[output] fragments");
-}
-
 std::unique_ptr<Session> Session::start(Scene scene, const std::string& outDir, int threads, const RunControl& control) {
   // Everything that can be refused is checked before the folder is made.
   const auto t0 = Clock::now();
@@ -595,7 +587,6 @@ std::unique_ptr<Session> Session::restart(const std::string& path, const Restart
     scene = parseScene(s.text, s.file, s.baseDir, source.overrides);
   }
   const std::string out = options.outDir.empty() ? originalOut : options.outDir;
-  if (control.distribution) refuseOverProcesses(scene);
   if (control.writes) {
     std::error_code ec;
     std::filesystem::create_directories(out, ec);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cstring>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -153,6 +154,7 @@ int Simulation::addGrain(const GrainSpec& g) {
   b.externalForce.push_back(g.force);
   b.externalTorque.push_back(g.torque);
   pipe_->addBody(id, g.shape, pose);
+  if (!owned_.empty()) owned_.push_back(0);  // owned by none until the distribution hands it over
   prepared_ = false;
   return id;
 }
@@ -268,7 +270,7 @@ std::vector<int> Simulation::splitGrain(int id, const std::vector<geom::ConvexPo
   b.velocity[id].setZero();
   b.angularVelocity[id].setZero();
   b.angularMomentum[id].setZero();
-  pipe_->removeBody(id);
+  if (pipe_->hasBody(id)) pipe_->removeBody(id);
   ++state_.splits;
   prepared_ = false;
   return ids;
@@ -279,9 +281,11 @@ void Simulation::crush() {
   const Bodies& b = state_.bodies;
   grainStress(*this, stress_);
   // Decide for every grain first, then split in id order: the decisions do not see this check's splits.
+  // Of a run over processes, each decides for the grains it owns (it holds all their contacts) and
+  // every process then makes every split, in id order, so that all add the same grains and shapes.
   std::vector<std::pair<int, std::vector<Vec3>>> splits;
   for (int id = 0; id < b.size(); ++id) {
-    if (!b.alive[id] || (!c.breakable.empty() && !c.breakable[b.material[id]])) continue;
+    if (!b.alive[id] || !owns(id) || (!c.breakable.empty() && !c.breakable[b.material[id]])) continue;
     const double volume = shapeVolume_[b.shape[id]];
     if (volume < c.minVolume) continue;
     SplitDecision d = decideSplit(stress_[id], volume, c);
@@ -290,6 +294,7 @@ void Simulation::crush() {
     for (Vec3& n : d.normals) n = b.pose[id].q.conjugate() * n;
     splits.emplace_back(id, std::move(d.normals));
   }
+  if (dist_) gatherSplits(splits);
   // The thinnest piece allowed, once per material of this check (splits do not change it: fragments
   // keep their parent's material, and the step is fixed).
   std::vector<double> thinnest;
@@ -300,6 +305,72 @@ void Simulation::crush() {
     const auto pieces = cutThroughCentroid(shapes_[b.shape[id]], normals, h);
     if (pieces.size() > 1) splitGrain(id, pieces);  // no cut could be made: the grain stays whole
   }
+  if (dist_ && !splits.empty()) gatherInherited();
+}
+
+namespace {
+
+template <class T>
+void appendBytes(std::vector<std::byte>& out, const T& x) {
+  const auto* p = reinterpret_cast<const std::byte*>(&x);
+  out.insert(out.end(), p, p + sizeof(T));
+}
+
+template <class T>
+T readBytes(const std::vector<std::byte>& in, size_t& at) {
+  T x;
+  std::memcpy(&x, in.data() + at, sizeof(T));
+  at += sizeof(T);
+  return x;
+}
+
+}  // namespace
+
+// Every process's decisions, ascending by grain; then every grain's state, so that each process cuts
+// the parents as they are.
+void Simulation::gatherSplits(std::vector<std::pair<int, std::vector<Vec3>>>& splits) {
+  std::vector<std::byte> mine, all;
+  for (const auto& [id, normals] : splits) {
+    appendBytes(mine, static_cast<std::int32_t>(id));
+    appendBytes(mine, static_cast<std::int32_t>(normals.size()));
+    for (const Vec3& n : normals) appendBytes(mine, n.x()), appendBytes(mine, n.y()), appendBytes(mine, n.z());
+  }
+  dist_->allGather(mine, all);
+  splits.clear();
+  for (size_t at = 0; at < all.size();) {
+    const int id = readBytes<std::int32_t>(all, at);
+    std::vector<Vec3> normals(static_cast<size_t>(readBytes<std::int32_t>(all, at)));
+    for (Vec3& n : normals) {
+      const double x = readBytes<double>(all, at), y = readBytes<double>(all, at), z = readBytes<double>(all, at);
+      n = Vec3(x, y, z);
+    }
+    splits.emplace_back(id, std::move(normals));
+  }
+  std::sort(splits.begin(), splits.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  if (!splits.empty()) synchronize();
+}
+
+// The split grains' contacts, whose energy their fragments take over, as each grain's owner listed them
+// (it held them all): the same list, in the same order, on every process.
+void Simulation::gatherInherited() {
+  std::vector<std::byte> mine, all;
+  for (const SimulationState::Inherited& e : state_.inherited) {
+    if (!owns(e.parent)) continue;
+    appendBytes(mine, static_cast<std::int32_t>(e.parent)), appendBytes(mine, static_cast<std::int32_t>(e.partner));
+    appendBytes(mine, static_cast<std::int32_t>(e.wall ? 1 : 0));
+    appendBytes(mine, e.normalEnergy), appendBytes(mine, e.volume);
+  }
+  dist_->allGather(mine, all);
+  state_.inherited.clear();
+  for (size_t at = 0; at < all.size();) {
+    SimulationState::Inherited e;
+    e.parent = readBytes<std::int32_t>(all, at), e.partner = readBytes<std::int32_t>(all, at);
+    e.wall = readBytes<std::int32_t>(all, at) != 0;
+    e.normalEnergy = readBytes<double>(all, at), e.volume = readBytes<double>(all, at);
+    state_.inherited.push_back(e);
+  }
+  std::stable_sort(state_.inherited.begin(), state_.inherited.end(),
+                   [](const auto& x, const auto& y) { return x.parent < y.parent; });
 }
 
 }  // namespace ballast::solver

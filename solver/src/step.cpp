@@ -87,9 +87,11 @@ void Simulation::assignHistories() {
     if (e.shearSlot < 0) continue;
     state_.freeSlots.push_back(e.shearSlot);
     const bool gone = !b.alive[e.b] || (!e.isWall && !b.alive[e.a]);
-    // Of a run over processes, a contact's energy is its grain b's owner's; a contact that ends here
-    // because one of its grains is no longer held here goes on elsewhere.
-    if (!owns(e.b) || (!gone && (!pipe_->hasBody(e.b) || (!e.isWall && !pipe_->hasBody(e.a))))) continue;
+    // Of a run over processes, a contact's energy is its grain b's owner's, or, when a grain of it was
+    // removed or split, that grain's last owner's (which held all its contacts); a contact that ends
+    // here because one of its grains is no longer held here goes on elsewhere.
+    const int booker = !b.alive[e.b] ? e.b : (!e.isWall && !b.alive[e.a] ? e.a : e.b);
+    if (!owns(booker) || (!gone && (!pipe_->hasBody(e.b) || (!e.isWall && !pipe_->hasBody(e.a))))) continue;
     const ContactHistory& h = state_.histories[e.shearSlot];
     // A contact that ends because a grain was removed takes its stored energy out of the system; one
     // that separates has (ideally) none left, and what is left is booked as `separated`.
@@ -137,8 +139,8 @@ void Simulation::inherit(const contact::ContactGeometry& c, int slot) {
                                 : ((e.parent == pb && e.partner == pa) || (e.parent == pa && e.partner == pb));
     if (!match) continue;
     const double energy = e.normalEnergy * (c.volume / e.volume);
-    state_.histories[slot].normalEnergy = energy;
-    state_.energy.crushing -= energy;
+    state_.histories[slot].normalEnergy = energy;        // wherever the contact is held
+    if (owns(c.b)) global_[kCrushing].add(-energy);  // counted once, in the step's exact sums
     return;
   }
 }

@@ -1,9 +1,8 @@
 // `mpirun -n R ballast run SCENE` as a user would start it: the history and final grains of 1, 2 and 3
 // processes, with 1 or 2 threads each, byte for byte those of the plain run; grains handed over between
-// processes on the way; a scene asking for what runs over processes cannot do yet refused on every
-// process with exit code 2; a SIGTERM to mpirun stops every process at the same step with a checkpoint;
+// processes on the way; a bad scene refused on every process with exit code 2; a SIGTERM to mpirun stops every process at the same step with a checkpoint;
 // a checkpoint of two processes continues on one or three with the same bits; the oedometer's curves
-// and snapshots over processes.
+// and snapshots over processes, with crushing too.
 #include "mini_oedometer.hpp"
 #include "run_command.hpp"
 
@@ -99,17 +98,14 @@ TEST(MpiRunCli, OneTwoAndThreeProcessesGiveTheBytesOfThePlainRun) {
   }
 }
 
-TEST(MpiRunCli, WhatRunsOverProcessesCannotDoYetIsRefusedByEveryProcess) {
-  const std::string dir = work("refused");
-  const std::string scene = writeScene(dir, "fragments = \"fragments.lib\"\n");
+TEST(MpiRunCli, ABadSceneStopsEveryProcessWithItsFileAndLine) {
+  const std::string dir = work("bad");
+  const std::string scene = writeScene(dir, "colour = \"red\"\n");  // no such key in [output]
   const Result r = runShell(mpirun(2) + " run " + scene + " --out " + dir + "/out");
   EXPECT_EQ(r.code, 2) << r.out;
-  EXPECT_NE(r.out.find("[output] fragments: not available in runs over several processes yet"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("ballast: rank "), std::string::npos) << r.out;
-  EXPECT_FALSE(fs::exists(dir + "/out/history.csv"));
-  const Result k = runShell(mpirun(2) + " run " + writeScene(dir) + " --crushing --out " + dir + "/out3");
-  EXPECT_EQ(k.code, 2) << k.out;
-  EXPECT_NE(k.out.find("[crushing]: not available in runs over several processes yet"), std::string::npos) << k.out;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex("scene\\.toml:\\d+: .*colour"))) << r.out;
+  EXPECT_FALSE(fs::exists(dir + "/out")) << "nothing is written";
 }
 
 TEST(MpiRunCli, SigtermToMpirunStopsEveryProcessAtTheSameStep) {
@@ -210,6 +206,31 @@ TEST(MpiRunCli, TheOedometerGivesThePlainRunsCurvesAndOneSnapshotDataset) {
     std::set<double> ids;
     for (vtkIdType c = 0; c < g->GetNumberOfCells(); ++c) ids.insert(id->GetTuple1(c));
     EXPECT_EQ(static_cast<int>(ids.size()), kept) << "every grain once";
+  }
+}
+
+// Grains that split under load (a miniature oedometer with a low strength, 21 splits): every process
+// makes every split in id order, so the fragments, their ids and the crushing energy are the plain run's.
+TEST(MpiRunCli, CrushingOverProcessesGivesThePlainRunsSplitsAndCurves) {
+  const std::string dir = work("crushing");
+  ballast::test::MiniOedometer m;
+  m.grains = 60, m.height = 0.4, m.trim = 0.12;
+  m.depositionMin = 0.05, m.depositionMax = 0.1, m.settleMin = 0.005, m.settleMax = 0.02;
+  m.load = 0.02, m.points = 200, m.peak = 20000.0;
+  const std::string scene = dir + "/crush.toml";
+  std::ofstream(scene) << ballast::test::miniOedometerScene(m) << "\n[crushing]\nsigma0 = 1e8\n";
+  const Result ref = runShell(std::string(BALLAST_EXE) + " oedometer --config " + scene + " --out " + dir + "/plain --seed 2 --threads 1");
+  ASSERT_EQ(ref.code, 0) << ref.out;
+  const std::string crushing = readFile(dir + "/plain/crushing.csv");
+  std::smatch splits;
+  ASSERT_TRUE(std::regex_search(crushing, splits, std::regex(",(\\d+),[0-9.e+-]+\n$"))) << crushing;
+  ASSERT_GT(std::stoi(splits[1]), 5) << "the miniature must split grains";
+  for (int processes : {2, 3}) {
+    const std::string out = dir + "/r" + std::to_string(processes);
+    const Result r = runShell(mpirun(processes) + " oedometer --config " + scene + " --out " + out + " --seed 2 --threads 1");
+    ASSERT_EQ(r.code, 0) << r.out;
+    for (const char* f : {"load_displacement.csv", "crushing.csv", "grading.csv", "history.csv", "final.txt"})
+      EXPECT_EQ(readFile(out + "/" + f), readFile(dir + "/plain/" + f)) << f << ", " << processes << " processes";
   }
 }
 

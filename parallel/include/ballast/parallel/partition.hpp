@@ -49,6 +49,7 @@ class Partition final : public solver::Distribution {
   bool interrupted() const override { return interrupted_; }
   void requestCheckpoint(bool due) override { checkpointDue_ = due; }
   bool checkpointRequested() const override { return checkpointAgreed_; }
+  void allGather(std::span<const std::byte> mine, std::vector<std::byte>& all) override { comm_.allGather(mine, all); }
   int part() const override { return comm_.rank(); }
   int parts() const override { return comm_.size(); }
 

@@ -26,7 +26,7 @@ struct RunRequest {
   const volatile std::sig_atomic_t* interrupt = nullptr;
   std::FILE* progress = nullptr;
   // A run over several processes (`mpirun -n R ballast run`): this process's part and whether it writes
-  // the files. Refused, as not there yet: crushing and a fragments library.
+  // the files.
   solver::Distribution* distribution = nullptr;
   bool writes = true;
 };

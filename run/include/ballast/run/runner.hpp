@@ -62,8 +62,5 @@ struct RestartOptions {
 // does not fit.
 RunSummary restartRun(const std::string& checkpoint, const RestartOptions& options, const RunControl& control);
 
-// InputError naming the scene's field for what runs over several processes cannot do yet: crushing and
-// a fragments library.
-void refuseOverProcesses(const Scene& scene);
 
 }  // namespace ballast::run

@@ -12,6 +12,7 @@
 #include "ballast/contact/pipeline.hpp"
 #include "ballast/solver/contact_law.hpp"
 
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -39,6 +40,8 @@ class Distribution {
   // Every grain's state current on every process (before anything reads all the bodies); before the
   // first step, the first hand-over of the grains.
   virtual void gather(Simulation& sim) = 0;
+  // Every process's bytes, concatenated in process order, on every process (the crush stage's splits).
+  virtual void allGather(std::span<const std::byte> mine, std::vector<std::byte>& all) = 0;
   // This process's index among the run's processes, and their count.
   virtual int part() const = 0;
   virtual int parts() const = 0;

@@ -248,6 +248,8 @@ class Simulation {
   void accumulate();
   void integrate();
   void crush();
+  void gatherSplits(std::vector<std::pair<int, std::vector<Vec3>>>& splits);
+  void gatherInherited();
   void inherit(const contact::ContactGeometry& c, int slot);
   void measureShape(int shape);
   int addShape(geom::ConvexPolyhedron shape);
