@@ -159,6 +159,7 @@ void Partition::handOver(solver::Simulation& sim) {
   for (int id = 0; id < n; ++id) anchor_[static_cast<size_t>(id)] = b.pose[id].t;
   built_ = true;
   pending_ = false;
+  sinceHandOver_ = 0;
   ++stats_.handOvers;
   stats_.owned = static_cast<std::int64_t>(ownedIds_.size());
   stats_.ghosts = static_cast<std::int64_t>(sets.ghosts[static_cast<size_t>(rank)].size());
@@ -188,7 +189,7 @@ void Partition::gatherContacts(solver::Simulation& sim, std::vector<solver::Carr
 void Partition::reduce(solver::Simulation& sim, std::span<ExactSum> sums, std::span<std::int64_t> counts) {
   // One message: the sums, the counts, and how many owned grains have moved beyond the skin.
   const solver::Bodies& b = sim.bodies();
-  std::int64_t moved = 0;
+  std::int64_t moved = ++sinceHandOver_ >= sim.options().rebalanceEvery ? 1 : 0;  // re-balance now and then
   const double skin2 = skin_ * skin_;
   for (int id : ownedIds_)
     if (b.alive[id] && (b.pose[id].t - anchor_[static_cast<size_t>(id)]).squaredNorm() > skin2) ++moved;

@@ -173,6 +173,10 @@ void Parser::simulation(Table& root) {
     if (!(*m > 0.0)) t.fail(*s->get("skin"), "skin", "must be positive");
     o.skin = *m;
   }
+  if (auto n = t.integer("rebalance_every")) {
+    if (*n < 1) t.fail(*s->get("rebalance_every"), "rebalance_every", "must be at least 1 step");
+    o.rebalanceEvery = *n;
+  }
   if (auto m = t.string("shear_model")) {
     if (*m == "paper") o.shearModel = solver::ShearModel::Paper;
     else if (*m == "area") o.shearModel = solver::ShearModel::Area;

@@ -120,7 +120,7 @@ void Simulation::saveStateWith(ByteWriter& w, std::span<const ContactHistory> hi
   const SimulationOptions& o = options_;
   w.put(o.dt), w.put(o.dtSafety);
   geom::save(w, o.gravity);
-  w.put(o.damping), w.put(o.threads), w.put(o.margin), w.put(o.skin);
+  w.put(o.damping), w.put(o.threads), w.put(o.margin), w.put(o.skin), w.put(o.rebalanceEvery);
   w.put(static_cast<std::uint8_t>(o.narrow.method));
   w.putBool(o.narrow.useCentroidHint);
   w.put(static_cast<std::uint8_t>(o.shearModel)), w.put(o.shearAlpha);
@@ -168,6 +168,7 @@ std::unique_ptr<Simulation> Simulation::restoreState(ByteReader& r, int threads)
   o.gravity = geom::restoreVec3(r, "options");
   o.damping = r.get<double>("options"), o.threads = r.get<int>("options"), o.margin = r.get<double>("options");
   o.skin = r.get<double>("options");
+  o.rebalanceEvery = r.get<std::int64_t>("options");
   o.narrow.method = r.getEnum<geom::IntersectMethod>("options", 1);
   o.narrow.useCentroidHint = r.getBool("options");
   o.shearModel = r.getEnum<ShearModel>("options", 1);

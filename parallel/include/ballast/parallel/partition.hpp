@@ -4,7 +4,8 @@
 //
 // Every process builds the whole scene (the grains' arrays are replicated; only the held grains are
 // kept current), then:
-//  - at the first step, and whenever a grain has moved more than `skin` since the last hand-over, all
+//  - at the first step, whenever a grain has moved more than `skin` since the last hand-over, and
+//    after the simulation options' rebalanceEvery steps without one, all
 //    processes gather every grain's motion and every contact's carried state, cut the alive grains by
 //    recursive coordinate bisection weighted by 1 + their contact count (their cost), and each keeps the
 //    grains whose centroid lies in its region and, as ghosts, the grains whose bounding sphere comes
@@ -64,6 +65,7 @@ class Partition final : public solver::Distribution {
   PartitionOptions options_;
   double skin_ = 0.0;
   bool built_ = false, pending_ = true, interrupted_ = false, checkpointDue_ = false, checkpointAgreed_ = false;
+  std::int64_t sinceHandOver_ = 0;  // steps
   std::vector<int> owner_;      // by id: the owning process (dead grains: the last owner)
   std::vector<Vec3> anchor_;    // by id: the centroid at the last hand-over
   std::vector<int> ownedIds_;   // this process's, ascending

@@ -20,7 +20,7 @@ inline constexpr const char* checkpointMagic = "BALLAST-CHECKPOINT";
 // 3: walls vibrate (a displacement function, its direction and state per wall).
 // 4: a force-driven wall's force may include its weight; the oedometer report keeps its h0.
 // 5: the shear model (paper or area), each contact's ks and the stiffness-change work.
-// 6: the skin of runs over processes.
+// 6: the skin and re-balancing interval of runs over processes.
 inline constexpr std::uint32_t checkpointVersion = 6;
 
 // Throws OutputError when the file cannot be written (the previous file at `path` is then untouched).

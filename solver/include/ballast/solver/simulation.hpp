@@ -51,6 +51,9 @@ struct SimulationOptions {
   // Of a run over several processes (distribution.hpp): how far a grain may move before the grains are
   // handed over again, m; < 0: a quarter of the mean grain bounding radius. Speed only, never the bits.
   double skin = -1.0;
+  // Of a run over several processes: the grains are also handed over (re-balanced on their contact
+  // counts) after this many steps without one. Speed only, never the bits.
+  std::int64_t rebalanceEvery = 1000;
   contact::NarrowOptions narrow;
   ShearModel shearModel = ShearModel::Paper;
   // The area model's ks / (kn A_c): Mindlin's ratio of tangential to normal contact stiffness,
