@@ -5,7 +5,7 @@
 // state's fingerprint after the measured steps (the kinetic energy and the floor's force, in hex: the
 // same on any R, or the runs differ).
 //
-//   bench_mpi_bed TILES THREADS WARMUP STEPS    (rank 0 prints one CSV line, header with -h)
+//   bench_mpi_bed TILES THREADS WARMUP STEPS [REBALANCE_EVERY]   (rank 0 prints one CSV line, header with -h)
 #include "ballast/parallel/comm.hpp"
 #include "ballast/parallel/partition.hpp"
 
@@ -32,11 +32,11 @@ int main(int argc, char** argv) {
   using namespace ballast;
   if (argc == 2 && std::strcmp(argv[1], "-h") == 0) {
     std::printf("tiles,grains,ranks,threads,steps,wall_ms_per_step,cpu_ms_per_step_all_ranks,hand_overs,owned_max,ghosts_max,"
-                "ghosts_total,halo_bytes_per_step_total,detect_ms,integrate_ms,kinetic_hex,floor_force_hex\n");
+                "ghosts_total,halo_bytes_per_step_total,detect_ms,integrate_ms,hand_over_ms_mean,kinetic_hex,floor_force_hex\n");
     return 0;
   }
-  if (argc != 5) {
-    std::fprintf(stderr, "usage: bench_mpi_bed TILES THREADS WARMUP STEPS\n");
+  if (argc != 5 && argc != 6) {
+    std::fprintf(stderr, "usage: bench_mpi_bed TILES THREADS WARMUP STEPS [REBALANCE_EVERY]\n");
     return 2;
   }
   const int tiles = std::atoi(argv[1]), threads = std::atoi(argv[2]);
@@ -48,7 +48,9 @@ int main(int argc, char** argv) {
   const parallel::Comm* comm = nullptr;
   if (mpi) {
     comm = &parallel::Comm::world();
-    part = std::make_unique<parallel::Partition>(*comm);
+    parallel::PartitionOptions o;
+    if (argc == 6) o.rebalanceEvery = std::atoi(argv[5]);
+    part = std::make_unique<parallel::Partition>(*comm, o);
     sim->setDistribution(part.get());
   }
   for (int i = 0; i < warmup; ++i) sim->step();
@@ -88,10 +90,11 @@ int main(int argc, char** argv) {
   std::memcpy(&kh, &kinetic, 8);
   std::memcpy(&fh, &floor, 8);
   const double n = steps > 0 ? static_cast<double>(steps) : 1.0;
-  std::printf("%d,%d,%d,%d,%d,%.4f,%.4f,%lld,%lld,%lld,%lld,%lld,%.4f,%.4f,%016llx,%016llx\n", tiles, sim->measures().grains, ranks,
+  const double handOverMs = part && part->stats().handOvers > 1 ? 1e3 * part->stats().handOverSeconds / static_cast<double>(part->stats().handOvers - 1) : 0.0;
+  std::printf("%d,%d,%d,%d,%d,%.4f,%.4f,%lld,%lld,%lld,%lld,%lld,%.4f,%.4f,%.2f,%016llx,%016llx\n", tiles, sim->measures().grains, ranks,
               threads, steps, 1e3 * wall / n, 1e3 * cpuAll / n, static_cast<long long>(all[4]), static_cast<long long>(ownedMax),
               static_cast<long long>(ghostsMax), static_cast<long long>(ghostsTotal), static_cast<long long>(bytesTotal),
-              1e3 * t[solver::Stage::Detect] / n, 1e3 * t[solver::Stage::Integrate] / n, static_cast<unsigned long long>(kh),
+              1e3 * t[solver::Stage::Detect] / n, 1e3 * t[solver::Stage::Integrate] / n, handOverMs, static_cast<unsigned long long>(kh),
               static_cast<unsigned long long>(fh));
   return 0;
 }

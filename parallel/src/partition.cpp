@@ -3,6 +3,7 @@
 #include "ballast/geom/polyhedron.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cstring>
 #include <type_traits>
 
@@ -79,6 +80,7 @@ void Partition::beforeDetect(solver::Simulation& sim) {
 }
 
 void Partition::handOver(solver::Simulation& sim) {
+  const auto started = std::chrono::steady_clock::now();
   if (built_) gather(sim);
   const solver::Bodies& b = sim.bodies();
   const int n = b.size();
@@ -157,6 +159,7 @@ void Partition::handOver(solver::Simulation& sim) {
   values_.assign(static_cast<size_t>(n) * kStride, 0.0);
   anchor_.resize(static_cast<size_t>(n));
   for (int id = 0; id < n; ++id) anchor_[static_cast<size_t>(id)] = b.pose[id].t;
+  if (built_) stats_.handOverSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   built_ = true;
   pending_ = false;
   sinceHandOver_ = 0;
@@ -189,7 +192,8 @@ void Partition::gatherContacts(solver::Simulation& sim, std::vector<solver::Carr
 void Partition::reduce(solver::Simulation& sim, std::span<ExactSum> sums, std::span<std::int64_t> counts) {
   // One message: the sums, the counts, and how many owned grains have moved beyond the skin.
   const solver::Bodies& b = sim.bodies();
-  std::int64_t moved = ++sinceHandOver_ >= sim.options().rebalanceEvery ? 1 : 0;  // re-balance now and then
+  const std::int64_t every = options_.rebalanceEvery > 0 ? options_.rebalanceEvery : sim.options().rebalanceEvery;
+  std::int64_t moved = ++sinceHandOver_ >= every ? 1 : 0;  // re-balance now and then
   const double skin2 = skin_ * skin_;
   for (int id : ownedIds_)
     if (b.alive[id] && (b.pose[id].t - anchor_[static_cast<size_t>(id)]).squaredNorm() > skin2) ++moved;

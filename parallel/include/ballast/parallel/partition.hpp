@@ -28,6 +28,7 @@ namespace ballast::parallel {
 
 struct PartitionOptions {
   double skin = -1.0;  // m; < 0: the simulation's options' skin (solver/simulation.hpp)
+  std::int64_t rebalanceEvery = 0;  // steps; <= 0: the simulation's options' rebalanceEvery
   const volatile std::sig_atomic_t* interrupt = nullptr;  // non-zero: this process was asked to stop
 };
 
@@ -36,6 +37,7 @@ struct PartitionStats {
   std::int64_t ghosts = 0;          // this process's ghosts after the last one
   std::int64_t owned = 0;
   std::int64_t bytesPerStep = 0;    // the halo's bytes sent per step by this process
+  double handOverSeconds = 0.0;     // wall time in hand-overs, the first excluded
 };
 
 class Partition final : public solver::Distribution {
