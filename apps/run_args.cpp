@@ -87,11 +87,6 @@ int runAndReport(run::RunRequest& q) {
 int report(const run::RunRequest& q, const run::RunOutcome& r) {
   if (!r.summary.interrupted) return 0;
   const int sig = *interruptFlag();
-  if (r.checkpoint.empty()) {
-    std::fprintf(stderr, "ballast %s: interrupted by %s at step %lld (t = %.6g s); no checkpoint (runs over several processes do not write them yet)\n",
-                 q.command.c_str(), signalName(sig).c_str(), static_cast<long long>(r.summary.steps), r.summary.time);
-    return 128 + sig;
-  }
   std::fprintf(stderr,
                "ballast %s: interrupted by %s at step %lld (t = %.6g s); checkpoint written to %s\n"
                "continue with: ballast %s --restart %s\n",
