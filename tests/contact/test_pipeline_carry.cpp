@@ -4,6 +4,7 @@
 #include "ballast/contact/pipeline.hpp"
 
 #include "../common/grains.hpp"
+#include "../common/same_contact.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,17 +13,9 @@
 namespace ballast::contact {
 namespace {
 
-void expectSame(const ContactGeometry& x, const ContactGeometry& y) {
-  EXPECT_EQ(x.a, y.a);
-  EXPECT_EQ(x.b, y.b);
-  EXPECT_EQ(x.isWall, y.isWall);
-  EXPECT_EQ(x.isNew, y.isNew);
-  EXPECT_EQ(x.age, y.age);
-  EXPECT_EQ(x.shearSlot, y.shearSlot);
-  EXPECT_EQ(x.volume, y.volume);
-  EXPECT_EQ(x.point, y.point);
-  EXPECT_EQ(x.normal, y.normal);
-  EXPECT_EQ(x.area, y.area);
+// With the shear slots: an imported contact keeps the slot it was given.
+void expectSame(const contact::ContactGeometry& x, const contact::ContactGeometry& y) {
+  ballast::test::expectSameContact(x, y, true);
 }
 
 // New contacts get the next slot number, in list order, as the solver gives them.

@@ -6,6 +6,7 @@
 #include "ballast/parallel/ghosts.hpp"
 
 #include "../common/grains.hpp"
+#include "../common/same_contact.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,17 +17,8 @@ namespace {
 
 using contact::ContactGeometry;
 
-// Bit-for-bit equality of what the solver uses from a contact.
-void expectSame(const ContactGeometry& x, const ContactGeometry& y) {
-  EXPECT_EQ(x.a, y.a);
-  EXPECT_EQ(x.b, y.b);
-  EXPECT_EQ(x.isWall, y.isWall);
-  EXPECT_EQ(x.isNew, y.isNew);
-  EXPECT_EQ(x.age, y.age);
-  EXPECT_EQ(x.volume, y.volume);
-  EXPECT_EQ(x.point, y.point);
-  EXPECT_EQ(x.normal, y.normal);
-  EXPECT_EQ(x.area, y.area);
+void expectSame(const contact::ContactGeometry& x, const contact::ContactGeometry& y) {
+  ballast::test::expectSameContact(x, y);
 }
 
 TEST(PartPipeline, APartFindsItsGrainsContactsExactlyAsTheWholeSceneDoes) {
