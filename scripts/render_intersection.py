@@ -1,7 +1,8 @@
 # Renders one pair of a `ballast intersect --vtu` file like the paper's Fig. 2: the two grains
 # (transparent), the intersection's facets from A (blue) and from B (orange), and the boundary
-# segments (red) that the normal is fitted to. Uses VTK's own Python module (Debian package
-# python3-vtk9, installed with libvtk9-dev) and an X server (xvfb):
+# segments (red) that the normal is fitted to. Uses VTK's own Python module and an X server
+# (`apt-get install python3-vtk9 xvfb`: libvtk9-dev only recommends python3-vtk9, and install-deps.sh
+# installs without recommendations; neither is needed to build or test ballast):
 #   xvfb-run -a /usr/bin/python3 scripts/render_intersection.py IN.vtu PAIR OUT.png
 import sys
 
