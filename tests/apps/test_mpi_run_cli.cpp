@@ -123,7 +123,8 @@ TEST(MpiRunCli, SigtermToMpirunStopsEveryProcessAtTheSameStep) {
           "--threads", "1", static_cast<char*>(nullptr));
     _exit(127);
   }
-  // The history appears when the settling stage ends.
+  // The history appears when the settling stage ends; mpirun passes the signal on some thousand steps
+  // later (measured: ~1.3 s), so the loading stage must be longer than that.
   ASSERT_TRUE(ballast::test::waitForFile(dir + "/out/history.csv", pid, 300.0)) << readFile(log);
   kill(pid, SIGTERM);
   const int code = ballast::test::waitExit(pid);
@@ -225,7 +226,8 @@ TEST(MpiRunCli, CrushingOverProcessesGivesThePlainRunsSplitsAndCurves) {
   std::smatch splits;
   ASSERT_TRUE(std::regex_search(crushing, splits, std::regex(",(\\d+),[0-9.e+-]+\n$"))) << crushing;
   ASSERT_GT(std::stoi(splits[1]), 5) << "the miniature must split grains";
-  for (int processes : {2, 3}) {
+  // Two processes (three are the other tests'): under the sanitizers each run of the miniature is long.
+  for (int processes : {2}) {
     const std::string out = dir + "/r" + std::to_string(processes);
     const Result r = runShell(mpirun(processes) + " oedometer --config " + scene + " --out " + out + " --seed 2 --threads 1");
     ASSERT_EQ(r.code, 0) << r.out;
