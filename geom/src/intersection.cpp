@@ -476,6 +476,7 @@ void intersectClip(const ConvexPolyhedron& a, const Pose& pa, const ConvexPolyhe
     detail::finishStructure(*cache, ws, a, pa, b, pb, polyhedron, out);
     return;
   }
+  detail::moveReachablePlanes(b, rel, ws);
   int cur = clipAll(a, b, ws);
   if (cur < 0) {
     ws.faceStart[0].assign(1, 0);

@@ -14,9 +14,25 @@ void finishIntersection(IntersectWorkspace& ws, int cur, const ConvexPolyhedron&
 // when the fit is undefined. `areaScale` sets what counts as a vanishing area vector.
 void chooseNormal(Intersection& out, const Vec3& areaA, double areaScale, const Vec3& centerA, const Vec3& centerB);
 
-// Fills ws.planesB (B's planes in A's frame, where reachable), ws.reachB and ws.reachA: the planes of
-// each grain that can reach the other's bounding sphere.
+// Fills ws.reachB and ws.reachA: the planes of each grain that can reach the other's bounding sphere.
+// A reachable plane of B is moved into A's frame (ws.planesB) by planeB, on first use.
 void reachablePlanes(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Pose& rel, IntersectWorkspace& ws);
+
+// ws.reachB[j]: 0 when B's plane j cannot reach A, else kReachable, or kMoved once ws.planesB[j] holds it in
+// A's frame for this call.
+inline constexpr unsigned char kReachable = 1, kMoved = 2;
+
+// B's plane j in A's frame (`rel`: B's frame into A's), for a plane reachablePlanes found reachable.
+inline const Plane& planeB(const ConvexPolyhedron& b, const Pose& rel, IntersectWorkspace& ws, int j) {
+  if (ws.reachB[j] != kMoved) {
+    ws.planesB[j] = transformPlane(b.planes[j], rel);
+    ws.reachB[j] = kMoved;
+  }
+  return ws.planesB[j];
+}
+
+// Every reachable plane of B into ws.planesB, as the clip needs them.
+void moveReachablePlanes(const ConvexPolyhedron& b, const Pose& rel, IntersectWorkspace& ws);
 
 // The clip's result (buffers `cur`) in canonical form; false when it is not simple (a vertex on other
 // than three planes) or does not fit the structure's fixed size.

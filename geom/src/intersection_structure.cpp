@@ -70,18 +70,21 @@ void reachablePlanes(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const
   ws.planesB.resize(nb);
   ws.reachB.resize(nb);
   // A plane of B that leaves A's whole bounding sphere inside cannot cut A (tested on A's centre in
-  // B's frame, with a margin far above the round-off); only the others are moved into A's frame.
+  // B's frame, with a margin far above the round-off). The others are moved into A's frame when first
+  // needed (planeB): a structure that still holds needs only the few near its vertices.
   const Vec3 centerInB = rel.rotateInverse(a.center - rel.t);
   const double keep = eps - a.radius - 1e-9 * a.radius;
-  for (int j = 0; j < nb; ++j) {
-    ws.reachB[j] = b.planes[j].signedDistance(centerInB) > keep;
-    if (ws.reachB[j]) ws.planesB[j] = transformPlane(b.planes[j], rel);
-  }
+  for (int j = 0; j < nb; ++j) ws.reachB[j] = b.planes[j].signedDistance(centerInB) > keep ? kReachable : 0;
   // Likewise the planes of A that can reach B's bounding sphere.
   const Vec3 centerB = rel.apply(b.center);
   const double keepA = -b.radius - 1e-9 * (a.radius + b.radius);
   ws.reachA.resize(na);
   for (int i = 0; i < na; ++i) ws.reachA[i] = a.planes[i].signedDistance(centerB) > keepA;
+}
+
+void moveReachablePlanes(const ConvexPolyhedron& b, const Pose& rel, IntersectWorkspace& ws) {
+  for (int j = 0; j < b.faceCount(); ++j)
+    if (ws.reachB[j]) planeB(b, rel, ws, j);
 }
 
 bool captureStructure(IntersectWorkspace& ws, int cur, IntersectionStructure& s) {
@@ -191,7 +194,7 @@ bool solveStructure(const IntersectionStructure& s, const ConvexPolyhedron& a, c
       x = a.vertices[u];
     } else if (nA == 2) {
       if (!edgeOf(a, l[0], l[1], e)) return false;
-      if (!edgeCut(a.vertices[e[0]], a.vertices[e[1]], ws.planesB[l[2] - S::kMaxPlanes], x)) return false;
+      if (!edgeCut(a.vertices[e[0]], a.vertices[e[1]], planeB(b, rel, ws, l[2] - S::kMaxPlanes), x)) return false;
     } else if (nA == 1) {
       if (!edgeOf(b, l[1] - S::kMaxPlanes, l[2] - S::kMaxPlanes, e)) return false;
       if (!edgeCut(rel.apply(b.vertices[e[0]]), rel.apply(b.vertices[e[1]]), a.planes[l[0]], x)) return false;
@@ -221,11 +224,14 @@ bool solveStructure(const IntersectionStructure& s, const ConvexPolyhedron& a, c
     ws.nearLabels[np] = i;
     np += ws.reachA[i] & (a.planes[i].signedDistance(c) + reach > 0.0);
   }
+  // B's planes are culled in B's frame, so the far ones are never moved into A's. The cull leaves out
+  // planes that hold every vertex by 2 delta, far above the round-off of either frame, so it keeps the
+  // same planes as one in A's frame wherever the outcome could differ.
+  const Vec3 cInB = rel.rotateInverse(c - rel.t);
   for (int j = 0; j < nbp; ++j) {
-    if (!ws.reachB[j]) continue;  // not moved into A's frame
-    ws.nearPlanes[np] = ws.planesB[j];
-    ws.nearLabels[np] = S::kMaxPlanes + j;
-    np += ws.planesB[j].signedDistance(c) + reach > 0.0;
+    if (!ws.reachB[j] || b.planes[j].signedDistance(cInB) + reach <= 0.0) continue;
+    ws.nearPlanes[np] = planeB(b, rel, ws, j);
+    ws.nearLabels[np++] = S::kMaxPlanes + j;
   }
   bool clear = true;
   for (int v = 0; v < nv; ++v) {
@@ -240,7 +246,7 @@ bool solveStructure(const IntersectionStructure& s, const ConvexPolyhedron& a, c
   if (!clear) return false;
   // Orientation: the first face's cycle turns counter-clockwise about its plane's outward normal.
   const int f0 = s.faceLabel[0];
-  const Vec3& n0 = isB(f0) ? ws.planesB[f0 - S::kMaxPlanes].n : a.planes[f0].n;
+  const Vec3& n0 = isB(f0) ? planeB(b, rel, ws, f0 - S::kMaxPlanes).n : a.planes[f0].n;
   Vec3 area = Vec3::Zero();
   const Vec3& p0 = ws.canonPos[s.faceVertex[s.faceStart[0]]];
   for (int k = s.faceStart[0] + 1; k + 1 < s.faceStart[1]; ++k)

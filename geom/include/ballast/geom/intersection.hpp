@@ -120,7 +120,7 @@ struct IntersectWorkspace {
   std::vector<unsigned> stamp;     // per face of A: pass that visited it
   unsigned pass = 0;
   std::vector<Plane> planesB;      // B's planes in A's frame (those that can reach A)
-  std::vector<unsigned char> reachB;  // per plane of B: whether it can reach A's bounding sphere
+  std::vector<unsigned char> reachB;  // per plane of B: 0, or reachable from A's bounding sphere (1), or also in planesB (2)
   std::vector<unsigned char> reachA;  // per plane of A: whether it can reach B's bounding sphere
   // Canonical form: vertex positions, the planes of each vertex, and the structure of this call.
   std::vector<Vec3> canonPos;
