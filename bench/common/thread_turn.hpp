@@ -3,6 +3,7 @@
 #pragma once
 
 #include "ballast/base/worker_pool.hpp"
+#include "ballast/geom/intersection.hpp"
 
 #include <chrono>
 
@@ -21,5 +22,13 @@ void timeOneThenTwoThreads(WorkerPool& pool, int items, F& work, double seconds[
   seconds[0] += std::chrono::duration<double>(t1 - t0).count();
   seconds[1] += std::chrono::duration<double>(t2 - t1).count();
 }
+
+// A control worker's workspace and result, on cache lines of their own: side by side in an array, one
+// worker's result and the other's workspace would share a line that both write at every intersection,
+// and the control would measure that instead of the machine.
+struct alignas(64) IntersectSlot {
+  geom::IntersectWorkspace ws;
+  geom::Intersection out;
+};
 
 }  // namespace ballast::bench

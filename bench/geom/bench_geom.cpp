@@ -105,15 +105,14 @@ void BM_ThreadsControl(benchmark::State& state) {
   const auto pairs = makePairs(256, 0.5e-3, 1);
   constexpr int kRounds = 40;  // 10 240 intersections a turn, ~15-30 ms
   ballast::WorkerPool pool(2);
-  IntersectWorkspace ws[2];
-  Intersection out[2];
+  ballast::bench::IntersectSlot slot[2];
   double sink = 0.0, wall[2] = {0, 0};
   auto work = [&](int begin, int end, int worker) {
     for (int i = begin; i < end; ++i) {
       const Pair& p = pairs[i & 255];
-      intersect(p.a, p.pa, p.b, p.pb, out[worker], ws[worker], {});
+      intersect(p.a, p.pa, p.b, p.pb, slot[worker].out, slot[worker].ws, {});
     }
-    if (worker == 0) sink += out[0].volume;
+    if (worker == 0) sink += slot[0].out.volume;
   };
   work(0, 256, 0);
   pool.forChunks(256, 8, work);

@@ -145,18 +145,17 @@ void BM_ThreadsSideBySide(benchmark::State& state) {
   for (int i = 0; i < 6; ++i) box->step();
   const std::vector<contact::ContactGeometry> pairs(box->contacts().begin(), box->contacts().end());
   WorkerPool pool(2);
-  geom::IntersectWorkspace ws[2];
-  geom::Intersection out[2];
+  bench::IntersectSlot slot[2];
   double sink = 0.0, control[2] = {0, 0};
   const int controlItems = 40 * static_cast<int>(pairs.size());
   auto intersectSome = [&](int begin, int end, int worker) {
     const solver::Bodies& b = box->bodies();
     for (int i = begin; i < end; ++i) {
       const contact::ContactGeometry& c = pairs[static_cast<size_t>(i) % pairs.size()];
-      geom::intersect(box->shapes()[b.shape[c.a]], b.pose[c.a], box->shapes()[b.shape[c.b]], b.pose[c.b], out[worker],
-                      ws[worker], {});
+      geom::intersect(box->shapes()[b.shape[c.a]], b.pose[c.a], box->shapes()[b.shape[c.b]], b.pose[c.b],
+                      slot[worker].out, slot[worker].ws, {});
     }
-    if (worker == 0) sink += out[0].volume;  // the caller's thread only: the other's would race
+    if (worker == 0) sink += slot[0].out.volume;  // the caller's thread only: the other's would race
   };
   for (auto _ : state) {
     for (int k = 0; k < 2; ++k) {

@@ -63,7 +63,9 @@ enum class NarrowOutcome : std::uint8_t {
   ZeroVolume,      // no separating plane but no volume either (touching faces); not a contact
 };
 
-struct NarrowPhaseWorkspace {
+// One per worker, each on cache lines of its own: side by side in a vector, one worker's statistics and
+// the next one's result would share a line that both write at every pair.
+struct alignas(64) NarrowPhaseWorkspace {
   geom::Intersection intersection;
   geom::IntersectWorkspace intersect;
 };

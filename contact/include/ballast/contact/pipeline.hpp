@@ -195,12 +195,15 @@ class ContactPipeline {
   static constexpr int kResultChunk = 16;
   std::vector<ContactGeometry> results_;  // its size is the capacity; entries are placed, not pushed
   std::vector<int> chunkStart_;
-  struct Spill {
+  // The per-worker items below are each on cache lines of their own (alignas), so that two workers
+  // appending to theirs do not write one line.
+  struct alignas(64) Spill {
     std::vector<ContactGeometry> results;
     std::vector<std::pair<int, int>> chunks;  // (chunk, results)
   };
   std::vector<Spill> spills_{1};  // one per worker
-  std::vector<std::vector<WallHit>> wallHits_{1};  // one per worker
+  struct alignas(64) WallHitList : std::vector<WallHit> {};
+  std::vector<WallHitList> wallHits_{1};  // one per worker
   std::vector<WallHit> wallMerged_;
   PipelineStats stats_;
 };

@@ -43,8 +43,9 @@ struct WallOverlap {
   double area = 0.0;            // the overlap projected on the plane normal to `normal`, m^2
 };
 
-// Reused scratch space so that the overlap routines allocate nothing once warm.
-struct WallWorkspace {
+// Reused scratch space so that the overlap routines allocate nothing once warm. On cache lines of its
+// own, like NarrowPhaseWorkspace, since the workers keep theirs side by side.
+struct alignas(64) WallWorkspace {
   // Area, first and second moments (about the cylinder's axis) of a projected face's part outside.
   struct Moments {
     double a = 0.0, mx = 0.0, my = 0.0, xx = 0.0, xy = 0.0, yy = 0.0;

@@ -277,7 +277,7 @@ class Simulation {
   std::vector<BodyContactSums> bodyContact_;
   // The step's global sums, exact (step.cpp lists them): one set per worker, merged into global_ with
   // the ended contacts' energies and the walls' forces, then summed across processes.
-  struct WorkerSums {
+  struct alignas(64) WorkerSums {  // a worker's own cache lines: the workers add to theirs at every grain
     std::array<ExactSum, 7> contact;  // the BodyContactSums fields, in their order
     IntegrationSums integration;
   };
