@@ -253,46 +253,58 @@ void ContactPipeline::update(std::span<const geom::Pose> poses) {
   if (results_.empty()) results_.resize(static_cast<size_t>(npairs) / 3 + 64);
   std::atomic<size_t> resultFill{0};
   // Parallel part: every pair writes only its own state and outcome byte, every chunk its own results.
+  // The results of kPlaceChunks result chunks claim their room in results_ together, with one atomic
+  // add (a line that every thread writes).
   auto narrow = [&](int begin, int end, int worker) {
     assert(begin % kResultChunk == 0);
     NarrowPhaseWorkspace& ws = narrowWs_[worker];
-    ContactGeometry local[kResultChunk];
-    for (int c0 = begin; c0 < end; c0 += kResultChunk) {
-      const int c1 = std::min(end, c0 + kResultChunk);
-      int k = 0;
-      for (int i = c0; i < c1; ++i) {
-        Pair& p = pairs_[i];
-        if (prefetchShapes_) {
-          if (i + 2 < end) __builtin_prefetch(&shapes_[bodies_[pairs_[i + 2].key.b].shape]);
-          if (i + 1 < end) {
-            const Pair& q = pairs_[i + 1];
-            if (q.key.a != p.key.a) geom::prefetch(shapes_[bodies_[q.key.a].shape]);
-            geom::prefetch(shapes_[bodies_[q.key.b].shape]);
-            if (q.state.memoSlot >= 0) __builtin_prefetch(&memos_[q.state.memoSlot]);
+    ContactGeometry local[kResultChunk * kPlaceChunks];
+    int found[kPlaceChunks];
+    for (int g0 = begin; g0 < end; g0 += kResultChunk * kPlaceChunks) {
+      const int g1 = std::min(end, g0 + kResultChunk * kPlaceChunks);
+      int k = 0, chunks = 0;
+      for (int c0 = g0; c0 < g1; c0 += kResultChunk, ++chunks) {
+        const int c1 = std::min(g1, c0 + kResultChunk), k0 = k;
+        for (int i = c0; i < c1; ++i) {
+          Pair& p = pairs_[i];
+          if (prefetchShapes_) {
+            if (i + 2 < end) __builtin_prefetch(&shapes_[bodies_[pairs_[i + 2].key.b].shape]);
+            if (i + 1 < end) {
+              const Pair& q = pairs_[i + 1];
+              if (q.key.a != p.key.a) geom::prefetch(shapes_[bodies_[q.key.a].shape]);
+              geom::prefetch(shapes_[bodies_[q.key.b].shape]);
+              if (q.state.memoSlot >= 0) __builtin_prefetch(&memos_[q.state.memoSlot]);
+            }
           }
+          const bool wasTouching = p.state.touching;
+          TouchMemo* memo = p.state.memoSlot >= 0 ? &memos_[p.state.memoSlot] : nullptr;
+          const NarrowOutcome o = collide(shapes_[bodies_[p.key.a].shape], poses[p.key.a], shapes_[bodies_[p.key.b].shape],
+                                          poses[p.key.b], p.state, ws, local[k], options_.narrow, memo);
+          outcomes_[i] = static_cast<std::uint8_t>(static_cast<unsigned>(o) | (wasTouching ? kWasTouching : 0u));
+          if (o == NarrowOutcome::Touching) ++k;
         }
-        const bool wasTouching = p.state.touching;
-        TouchMemo* memo = p.state.memoSlot >= 0 ? &memos_[p.state.memoSlot] : nullptr;
-        const NarrowOutcome o = collide(shapes_[bodies_[p.key.a].shape], poses[p.key.a], shapes_[bodies_[p.key.b].shape],
-                                        poses[p.key.b], p.state, ws, local[k], options_.narrow, memo);
-        outcomes_[i] = static_cast<std::uint8_t>(static_cast<unsigned>(o) | (wasTouching ? kWasTouching : 0u));
-        if (o == NarrowOutcome::Touching) ++k;
+        found[chunks] = k - k0;
       }
-      const int chunk = c0 / kResultChunk;
-      chunkStart_[chunk] = 0;
+      const int first = g0 / kResultChunk;
+      for (int j = 0; j < chunks; ++j) chunkStart_[first + j] = 0;
       if (k == 0) continue;
       const size_t at = resultFill.fetch_add(static_cast<size_t>(k), std::memory_order_relaxed);
       if (at + k <= results_.size()) {
         std::copy(local, local + k, results_.begin() + static_cast<std::ptrdiff_t>(at));
-        chunkStart_[chunk] = static_cast<int>(at);
+        size_t place = at;
+        for (int j = 0; j < chunks; ++j) {
+          chunkStart_[first + j] = static_cast<int>(place);
+          place += static_cast<size_t>(found[j]);
+        }
       } else {
         Spill& spill = spills_[worker];
-        spill.chunks.emplace_back(chunk, k);
+        for (int j = 0; j < chunks; ++j)
+          if (found[j] > 0) spill.chunks.emplace_back(first + j, found[j]);
         spill.results.insert(spill.results.end(), local, local + k);
       }
     }
   };
-  if (pool_) pool_->forChunks(npairs, kResultChunk, narrow);
+  if (pool_) pool_->forChunks(npairs, pool_->chunkFor(npairs, kResultChunk), narrow);
   else narrow(0, npairs, 0);
   // Spilled chunks go after the end of results_ (the placed part may end in a gap: a chunk that did
   // not fit); the spills are then let go, so their memory does not stay with the pipeline.
@@ -378,7 +390,7 @@ void ContactPipeline::update(std::span<const geom::Pose> poses) {
     }
   };
   if (nw > 0) {
-    if (pool_) pool_->forChunks(nids, 8, overlap);
+    if (pool_) pool_->forChunks(nids, pool_->chunkFor(nids, 8), overlap);
     else overlap(0, nids, 0);
   }
   wallMerged_.clear();

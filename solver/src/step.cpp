@@ -175,7 +175,7 @@ void Simulation::computeForces() {
       forces_[k] = contactForce(c, m, params(matA, b.material[c.b]), dt, state_.histories[c.shearSlot]);
     }
   };
-  if (pool_) pool_->forChunks(nc, kContactChunk, chunk);
+  if (pool_) pool_->forChunks(nc, pool_->chunkFor(nc, kContactChunk), chunk);
   else chunk(0, nc, 0);
 }
 
@@ -249,7 +249,7 @@ void Simulation::integrate() {
     }
     integrateBodies(b, begin, end, bodyForce_, bodyTorque_, dt, d, g, s.integration, owned_);
   };
-  if (pool_) pool_->forChunks(n, kBlock, block);
+  if (pool_) pool_->forChunks(n, pool_->chunkFor(n, kBlock), block);
   else
     for (int begin = 0; begin < n; begin += kBlock) block(begin, std::min(n, begin + kBlock), 0);
   std::int64_t free = 0, grains = 0;

@@ -25,6 +25,17 @@ class WorkerPool {
 
   int size() const { return static_cast<int>(threads_.size()) + 1; }
 
+  // A chunk size for `n` items that is a multiple of `unit`: `unit`, or larger where that still leaves
+  // each thread's share kClaimsPerShare chunks. Every claim and every finished chunk is an atomic
+  // operation on a cache line that all threads write, and on a VM a line that moves between cores
+  // costs a few hundred cycles: on a 24 100-grain bed, chunks of 8 to 64 items made ~10^4 of them
+  // per step. Larger chunks change which items go together, never a result.
+  static constexpr int kClaimsPerShare = 16;
+  int chunkFor(int n, int unit) const {
+    const int per = n / (size() * kClaimsPerShare);
+    return per > unit ? per / unit * unit : unit;
+  }
+
   // fn(begin, end, worker) over [0, n) in chunks of `chunk` items, each chunk exactly once, on
   // whichever thread claims it (worker 0 is the caller's thread); returns when all have finished.
   // A job of one chunk runs on the caller alone. Each thread first claims chunks from its own

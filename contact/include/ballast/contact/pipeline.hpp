@@ -192,7 +192,7 @@ class ContactPipeline {
   // kResultChunk pairs puts its touching results, in pair order, at chunkStart_[chunk] in results_
   // (chunks land in whatever order the workers finish them). A chunk that finds results_ full goes to
   // its worker's spill and is appended after the step, which then makes room for the next.
-  static constexpr int kResultChunk = 16;
+  static constexpr int kResultChunk = 16, kPlaceChunks = 8;
   std::vector<ContactGeometry> results_;  // its size is the capacity; entries are placed, not pushed
   std::vector<int> chunkStart_;
   // The per-worker items below are each on cache lines of their own (alignas), so that two workers
