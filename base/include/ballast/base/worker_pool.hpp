@@ -60,7 +60,7 @@ class WorkerPool {
   }
   // A region's job. Two slots, by region parity: a late worker may still read the previous region's
   // slot while the caller fills the next one; its claim then fails on the region number.
-  struct Region {
+  struct alignas(64) Region {
     std::atomic<Task> task{nullptr};
     std::atomic<void*> context{nullptr};
     std::atomic<int> n{0}, chunk{1}, chunks{0};
@@ -75,13 +75,17 @@ class WorkerPool {
   bool runShare(std::uint32_t region, const Region& r, int share, int worker);
   void workerLoop(int worker);
 
+  // Laid out by who writes what: each region slot (the caller, once per region; every claim reads it),
+  // the caller's flags (once per region; waiting workers poll them) and the finished count (every
+  // thread, per chunk) each on cache lines of their own. Sharing a line, a slot or a flag went back and
+  // forth between the cores at every chunk, depending only on where the pool happened to be allocated.
   std::vector<std::thread> threads_;
-  Region regions_[2];
   std::vector<Cursor> cursors_;                // one per thread's share
-  std::atomic<std::uint32_t> region_{0};       // the region under way (0: none yet); only the caller writes it
-  std::atomic<int> finished_{0};               // chunks of the current region done
+  Region regions_[2];
+  alignas(64) std::atomic<std::uint32_t> region_{0};  // the region under way (0: none yet); only the caller writes it
   std::atomic<std::uint32_t> generation_{0};   // bumped per region, wakes sleeping workers
   std::atomic<bool> stop_{false};
+  alignas(64) std::atomic<int> finished_{0};   // chunks of the current region done
 };
 
 }  // namespace ballast
