@@ -106,7 +106,7 @@ void Partition::handOver(solver::Simulation& sim) {
     alive.push_back(id);
     centroids.push_back(b.pose[id].t);
     weights.push_back(1.0 + contactsOf[static_cast<size_t>(id)]);
-    radius.push_back(geom::boundingRadius(sim.shapes()[b.shape[id]]));
+    radius.push_back(sim.shapeRadius(b.shape[id]));
     radiusSum += radius.back();
     radiusMax = std::max(radiusMax, radius.back());
   }

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cassert>
-#include <cstring>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -310,18 +309,10 @@ void Simulation::crush() {
 
 namespace {
 
-template <class T>
-void appendBytes(std::vector<std::byte>& out, const T& x) {
-  const auto* p = reinterpret_cast<const std::byte*>(&x);
-  out.insert(out.end(), p, p + sizeof(T));
-}
-
-template <class T>
-T readBytes(const std::vector<std::byte>& in, size_t& at) {
-  T x;
-  std::memcpy(&x, in.data() + at, sizeof(T));
-  at += sizeof(T);
-  return x;
+// Another process's bytes, read with bounds checks.
+ByteReader gathered(const std::vector<std::byte>& all, const char* what) {
+  const auto* p = reinterpret_cast<const unsigned char*>(all.data());
+  return ByteReader(std::vector<unsigned char>(p, p + all.size()), what);
 }
 
 }  // namespace
@@ -329,19 +320,21 @@ T readBytes(const std::vector<std::byte>& in, size_t& at) {
 // Every process's decisions, ascending by grain; then every grain's state, so that each process cuts
 // the parents as they are.
 void Simulation::gatherSplits(std::vector<std::pair<int, std::vector<Vec3>>>& splits) {
-  std::vector<std::byte> mine, all;
+  ByteWriter mine;
   for (const auto& [id, normals] : splits) {
-    appendBytes(mine, static_cast<std::int32_t>(id));
-    appendBytes(mine, static_cast<std::int32_t>(normals.size()));
-    for (const Vec3& n : normals) appendBytes(mine, n.x()), appendBytes(mine, n.y()), appendBytes(mine, n.z());
+    mine.put(static_cast<std::int32_t>(id));
+    mine.put(static_cast<std::uint64_t>(normals.size()));
+    for (const Vec3& n : normals) mine.put(n.x()), mine.put(n.y()), mine.put(n.z());
   }
-  dist_->allGather(mine, all);
+  std::vector<std::byte> all;
+  dist_->allGather(std::as_bytes(std::span(mine.bytes())), all);
   splits.clear();
-  for (size_t at = 0; at < all.size();) {
-    const int id = readBytes<std::int32_t>(all, at);
-    std::vector<Vec3> normals(static_cast<size_t>(readBytes<std::int32_t>(all, at)));
+  ByteReader in = gathered(all, "the processes' splits");
+  while (!in.atEnd()) {
+    const int id = in.get<std::int32_t>("grain");
+    std::vector<Vec3> normals(in.getCount("cut normals", 3 * sizeof(double)));
     for (Vec3& n : normals) {
-      const double x = readBytes<double>(all, at), y = readBytes<double>(all, at), z = readBytes<double>(all, at);
+      const double x = in.get<double>("normal"), y = in.get<double>("normal"), z = in.get<double>("normal");
       n = Vec3(x, y, z);
     }
     splits.emplace_back(id, std::move(normals));
@@ -353,20 +346,20 @@ void Simulation::gatherSplits(std::vector<std::pair<int, std::vector<Vec3>>>& sp
 // The split grains' contacts, whose energy their fragments take over, as each grain's owner listed them
 // (it held them all): the same list, in the same order, on every process.
 void Simulation::gatherInherited() {
-  std::vector<std::byte> mine, all;
-  for (const SimulationState::Inherited& e : state_.inherited) {
-    if (!owns(e.parent)) continue;
-    appendBytes(mine, static_cast<std::int32_t>(e.parent)), appendBytes(mine, static_cast<std::int32_t>(e.partner));
-    appendBytes(mine, static_cast<std::int32_t>(e.wall ? 1 : 0));
-    appendBytes(mine, e.normalEnergy), appendBytes(mine, e.volume);
-  }
-  dist_->allGather(mine, all);
+  ByteWriter mine;
+  for (const SimulationState::Inherited& e : state_.inherited)
+    if (owns(e.parent)) {
+      mine.put(static_cast<std::int32_t>(e.parent)), mine.put(static_cast<std::int32_t>(e.partner));
+      mine.putBool(e.wall), mine.put(e.normalEnergy), mine.put(e.volume);
+    }
+  std::vector<std::byte> all;
+  dist_->allGather(std::as_bytes(std::span(mine.bytes())), all);
   state_.inherited.clear();
-  for (size_t at = 0; at < all.size();) {
+  ByteReader in = gathered(all, "the processes' split contacts");
+  while (!in.atEnd()) {
     SimulationState::Inherited e;
-    e.parent = readBytes<std::int32_t>(all, at), e.partner = readBytes<std::int32_t>(all, at);
-    e.wall = readBytes<std::int32_t>(all, at) != 0;
-    e.normalEnergy = readBytes<double>(all, at), e.volume = readBytes<double>(all, at);
+    e.parent = in.get<std::int32_t>("grain"), e.partner = in.get<std::int32_t>("partner");
+    e.wall = in.getBool("wall"), e.normalEnergy = in.get<double>("energy"), e.volume = in.get<double>("volume");
     state_.inherited.push_back(e);
   }
   std::stable_sort(state_.inherited.begin(), state_.inherited.end(),
@@ -383,7 +376,7 @@ void Simulation::setDistribution(Distribution* d) {
 }
 
 void Simulation::ownedContacts(std::vector<CarriedState>& out) const {
-  static thread_local std::vector<contact::CarriedContact> carried;
+  std::vector<contact::CarriedContact> carried;  // at hand-overs and checkpoints only
   pipe_->carriedContacts(carried);
   out.clear();
   for (const contact::CarriedContact& c : carried)

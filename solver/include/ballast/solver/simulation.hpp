@@ -197,6 +197,7 @@ class Simulation {
   }
   const contact::PipelineStats& detectionStats() const { return pipe_->stats(); }
   const std::vector<geom::ConvexPolyhedron>& shapes() const { return shapes_; }
+  double shapeRadius(int shape) const { return shapeRadius_[static_cast<size_t>(shape)]; }  // geom::boundingRadius
   double shapeVolume(int shape) const { return shapeVolume_[shape]; }  // m^3
   const SimulationOptions& options() const { return options_; }
 
