@@ -222,7 +222,8 @@ void Partition::gather(solver::Simulation& sim) {
     handOver(sim);
     return;
   }
-  if (comm_.size() == 1) return;
+  if (comm_.size() == 1 || sim.state().step == gatheredAt_) return;
+  gatheredAt_ = sim.state().step;
   solver::Bodies& b = sim.exchangedBodies();
   mine_.clear();
   double v[kStride];

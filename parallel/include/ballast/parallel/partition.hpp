@@ -68,6 +68,10 @@ class Partition final : public solver::Distribution {
   double skin_ = 0.0;
   bool built_ = false, pending_ = true, interrupted_ = false, checkpointDue_ = false, checkpointAgreed_ = false;
   std::int64_t sinceHandOver_ = 0;  // steps
+  // The step at which every process last received every grain: only a step makes the processes' copies
+  // differ (everything else done to the grains between steps is done alike everywhere), so a second
+  // gather at the same step (a stage's report, its snapshot, the run's end) would move the same bytes.
+  std::int64_t gatheredAt_ = -1;
   std::vector<int> owner_;      // by id: the owning process (dead grains: the last owner)
   std::vector<Vec3> anchor_;    // by id: the centroid at the last hand-over
   std::vector<int> ownedIds_;   // this process's, ascending
