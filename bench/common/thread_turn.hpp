@@ -5,7 +5,9 @@
 #include "ballast/base/worker_pool.hpp"
 #include "ballast/geom/intersection.hpp"
 
+#include <atomic>
 #include <chrono>
+#include <thread>
 
 namespace ballast::bench {
 
@@ -21,6 +23,31 @@ void timeOneThenTwoThreads(WorkerPool& pool, int items, F& work, double seconds[
   const auto t2 = Clock::now();
   seconds[0] += std::chrono::duration<double>(t1 - t0).count();
   seconds[1] += std::chrono::duration<double>(t2 - t1).count();
+}
+
+// How long one cache line takes to go from one thread to another and back (ns), the mean over `trips`
+// round trips between the caller and a new thread. On this project's VM it moves between ~100 ns and
+// ~350 ns from one stretch of minutes to the next (the host places the two vCPUs near or far), and a
+// step on two threads, which hands data between the cores at every stage, moves with it; the
+// compute-bound control does not.
+inline double crossCoreRoundTripNs(int trips = 100000) {
+  alignas(64) std::atomic<int> flag{0};
+  std::thread other([&] {
+    for (int i = 0; i < trips; ++i) {
+      while (flag.load(std::memory_order_acquire) != 2 * i + 1) {
+      }
+      flag.store(2 * i + 2, std::memory_order_release);
+    }
+  });
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < trips; ++i) {
+    flag.store(2 * i + 1, std::memory_order_release);
+    while (flag.load(std::memory_order_acquire) != 2 * i + 2) {
+    }
+  }
+  const auto t1 = std::chrono::steady_clock::now();
+  other.join();
+  return std::chrono::duration<double, std::nano>(t1 - t0).count() / trips;
 }
 
 // A control worker's workspace and result, on cache lines of their own: side by side in an array, one

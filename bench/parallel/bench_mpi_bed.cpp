@@ -10,6 +10,7 @@
 #include "ballast/parallel/partition.hpp"
 
 #include "../common/bed.hpp"
+#include "../common/thread_turn.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -32,7 +33,8 @@ int main(int argc, char** argv) {
   using namespace ballast;
   if (argc == 2 && std::strcmp(argv[1], "-h") == 0) {
     std::printf("tiles,grains,ranks,threads,steps,wall_ms_per_step,cpu_ms_per_step_all_ranks,hand_overs,owned_max,ghosts_max,"
-                "ghosts_total,halo_bytes_per_step_total,detect_ms,integrate_ms,hand_over_ms_mean,kinetic_hex,floor_force_hex\n");
+                "ghosts_total,halo_bytes_per_step_total,detect_ms,integrate_ms,hand_over_ms_mean,kinetic_hex,floor_force_hex,"
+                "round_trip_ns\n");
     return 0;
   }
   if (argc != 5 && argc != 6) {
@@ -63,6 +65,9 @@ int main(int argc, char** argv) {
   if (comm) comm->barrier();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
   const solver::StageTimes t = sim->totalTimes() - t0;
+  // The host's core-to-core latency right after the run (one process only: under mpirun the other core
+  // is another rank's); the two-thread step moves with it (docs/performance.md).
+  const double roundTrip = mpi ? 0.0 : bench::crossCoreRoundTripNs(50000);
   // Per process: CPU, owned, ghosts, halo bytes; summed or maxed over processes.
   std::int64_t mine[5] = {static_cast<std::int64_t>(1e9 * cpu), part ? part->stats().owned : sim->bodies().size(),
                           part ? part->stats().ghosts : 0, part ? part->stats().bytesPerStep : 0, part ? part->stats().handOvers : 0};
@@ -91,10 +96,10 @@ int main(int argc, char** argv) {
   std::memcpy(&fh, &floor, 8);
   const double n = steps > 0 ? static_cast<double>(steps) : 1.0;
   const double handOverMs = part && part->stats().handOvers > 1 ? 1e3 * part->stats().handOverSeconds / static_cast<double>(part->stats().handOvers - 1) : 0.0;
-  std::printf("%d,%d,%d,%d,%d,%.4f,%.4f,%lld,%lld,%lld,%lld,%lld,%.4f,%.4f,%.2f,%016llx,%016llx\n", tiles, sim->measures().grains, ranks,
+  std::printf("%d,%d,%d,%d,%d,%.4f,%.4f,%lld,%lld,%lld,%lld,%lld,%.4f,%.4f,%.2f,%016llx,%016llx,%.0f\n", tiles, sim->measures().grains, ranks,
               threads, steps, 1e3 * wall / n, 1e3 * cpuAll / n, static_cast<long long>(all[4]), static_cast<long long>(ownedMax),
               static_cast<long long>(ghostsMax), static_cast<long long>(ghostsTotal), static_cast<long long>(bytesTotal),
               1e3 * t[solver::Stage::Detect] / n, 1e3 * t[solver::Stage::Integrate] / n, handOverMs, static_cast<unsigned long long>(kh),
-              static_cast<unsigned long long>(fh));
+              static_cast<unsigned long long>(fh), roundTrip);
   return 0;
 }

@@ -129,7 +129,10 @@ BENCHMARK(BM_BedSideBySide)->ArgName("tiles")->Arg(20)->Iterations(4)->Unit(benc
 // counted, wall time. Efficiency = (one-thread time) / (2 x two-thread time). Each turn is followed by a
 // control in the same way: the box's touching pairs intersected again and again, independently (a
 // workspace per thread, nothing shared but the read-only shapes), on one thread and on two through a
-// worker pool: what this VM gives a compute-bound loop in the same minutes, which moves (0.8-1.0).
+// worker pool: what this VM gives a compute-bound loop in the same minutes, which moves (0.95-1.0 since
+// the control's workers stopped sharing cache lines); and the time a cache line takes between the two
+// cores and back (round_trip_ns), which moves with the host's placement of the vCPUs and the two-thread
+// step with it (docs/performance.md, *Two threads: lines that both cores write*).
 void BM_ThreadsSideBySide(benchmark::State& state) {
   const int tiles = static_cast<int>(state.range(0));
   const int turn = tiles == 1 ? 200 : 6;
@@ -146,7 +149,8 @@ void BM_ThreadsSideBySide(benchmark::State& state) {
   const std::vector<contact::ContactGeometry> pairs(box->contacts().begin(), box->contacts().end());
   WorkerPool pool(2);
   bench::IntersectSlot slot[2];
-  double sink = 0.0, control[2] = {0, 0};
+  double sink = 0.0, control[2] = {0, 0}, roundTrip = 0.0;
+  int trips = 0;
   const int controlItems = 40 * static_cast<int>(pairs.size());
   auto intersectSome = [&](int begin, int end, int worker) {
     const solver::Bodies& b = box->bodies();
@@ -170,6 +174,7 @@ void BM_ThreadsSideBySide(benchmark::State& state) {
       }
       wall[k] += seconds(t0);
       bench::timeOneThenTwoThreads(pool, controlItems, intersectSome, control);
+      roundTrip += bench::crossCoreRoundTripNs(20000), ++trips;
     }
   }
   benchmark::DoNotOptimize(sink);
@@ -191,6 +196,7 @@ void BM_ThreadsSideBySide(benchmark::State& state) {
   state.counters["efficiency"] = wall[0] / (2 * wall[1]);
   state.counters["control_efficiency"] = control[0] / (2 * control[1]);
   state.counters["efficiency_over_control"] = (wall[0] / (2 * wall[1])) / (control[0] / (2 * control[1]));
+  state.counters["round_trip_ns"] = trips > 0 ? roundTrip / trips : 0.0;  // a cache line between the cores
 }
 BENCHMARK(BM_ThreadsSideBySide)->ArgName("tiles")->Arg(1)->Iterations(40)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK(BM_ThreadsSideBySide)->ArgName("tiles")->Arg(10)->Iterations(12)->Unit(benchmark::kSecond)->UseRealTime();
