@@ -7,6 +7,7 @@
 import sys
 
 import vtk
+from vtk_png import surface_actor, write_png
 
 path, pair, out = sys.argv[1], int(sys.argv[2]), sys.argv[3]
 reader = vtk.vtkXMLUnstructuredGridReader()
@@ -26,14 +27,7 @@ def cells(kind_lo, kind_hi):
     by_kind.SetInputArrayToProcess(0, 0, 0, vtk.vtkDataObject.FIELD_ASSOCIATION_CELLS, "kind")
     by_kind.SetLowerThreshold(kind_lo)
     by_kind.SetUpperThreshold(kind_hi)
-    surface = vtk.vtkDataSetSurfaceFilter()
-    surface.SetInputConnection(by_kind.GetOutputPort())
-    mapper = vtk.vtkPolyDataMapper()
-    mapper.SetInputConnection(surface.GetOutputPort())
-    mapper.ScalarVisibilityOff()
-    actor = vtk.vtkActor()
-    actor.SetMapper(mapper)
-    return actor
+    return surface_actor(by_kind.GetOutputPort())
 
 
 renderer = vtk.vtkRenderer()
@@ -45,20 +39,10 @@ for lo, hi, color, opacity, width in [(0, 1, (0.6, 0.65, 0.8), 0.25, 1), (2, 2, 
     actor.GetProperty().SetOpacity(opacity)
     actor.GetProperty().SetLineWidth(width)
     renderer.AddActor(actor)
-window = vtk.vtkRenderWindow()
-window.SetOffScreenRendering(1)
-window.SetSize(900, 700)
-window.AddRenderer(renderer)
 renderer.ResetCamera()
 camera = renderer.GetActiveCamera()
 camera.Elevation(30)
 camera.Azimuth(30)
 renderer.ResetCamera()
 camera.Zoom(1.3)
-window.Render()
-grab = vtk.vtkWindowToImageFilter()
-grab.SetInput(window)
-writer = vtk.vtkPNGWriter()
-writer.SetFileName(out)
-writer.SetInputConnection(grab.GetOutputPort())
-writer.Write()
+write_png(renderer, out, 900, 700)

@@ -8,6 +8,7 @@
 import sys
 
 import vtk
+from vtk_png import surface_actor, write_png
 
 path, out = sys.argv[1], sys.argv[2]
 whole = vtk.vtkXMLPUnstructuredGridReader()
@@ -23,13 +24,7 @@ renderer.SetBackground(1, 1, 1)
 for k in range(pieces):
     piece = vtk.vtkXMLUnstructuredGridReader()
     piece.SetFileName(path[: -len(".pvtu")] + f"_{k}.vtu")
-    surface = vtk.vtkDataSetSurfaceFilter()
-    surface.SetInputConnection(piece.GetOutputPort())
-    mapper = vtk.vtkPolyDataMapper()
-    mapper.SetInputConnection(surface.GetOutputPort())
-    mapper.ScalarVisibilityOff()
-    actor = vtk.vtkActor()
-    actor.SetMapper(mapper)
+    actor = surface_actor(piece.GetOutputPort())
     actor.GetProperty().SetColor(*colours[k % len(colours)])
     actor.GetProperty().EdgeVisibilityOn()
     actor.GetProperty().SetEdgeColor(0.15, 0.15, 0.15)
@@ -38,15 +33,4 @@ camera = renderer.GetActiveCamera()
 camera.Elevation(35)
 renderer.ResetCamera()
 camera.Zoom(1.25)
-window = vtk.vtkRenderWindow()
-window.SetOffScreenRendering(1)
-window.AddRenderer(renderer)
-window.SetSize(800, 600)
-window.Render()
-image = vtk.vtkWindowToImageFilter()
-image.SetInput(window)
-image.Update()
-writer = vtk.vtkPNGWriter()
-writer.SetFileName(out)
-writer.SetInputConnection(image.GetOutputPort())
-writer.Write()
+write_png(renderer, out, 800, 600)
