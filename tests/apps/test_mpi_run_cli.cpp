@@ -1,8 +1,9 @@
 // `mpirun -n R ballast run SCENE` as a user would start it: the history and final grains of 1, 2 and 3
 // processes, with 1 or 2 threads each, byte for byte those of the plain run; grains handed over between
-// processes on the way; a bad scene refused on every process with exit code 2; a SIGTERM to mpirun stops every process at the same step with a checkpoint;
-// a checkpoint of two processes continues on one or three with the same bits; the oedometer's curves
-// and snapshots over processes, with crushing too.
+// processes on the way; a bad scene refused on every process with exit code 2; a SIGTERM to mpirun
+// stops every process at the same step with a checkpoint; a checkpoint of two processes continues on
+// one or three with the same bits; the oedometer's curves and snapshots over processes, with crushing
+// too.
 #include "mini_oedometer.hpp"
 #include "run_command.hpp"
 
@@ -227,13 +228,11 @@ TEST(MpiRunCli, CrushingOverProcessesGivesThePlainRunsSplitsAndCurves) {
   ASSERT_TRUE(std::regex_search(crushing, splits, std::regex(",(\\d+),[0-9.e+-]+\n$"))) << crushing;
   ASSERT_GT(std::stoi(splits[1]), 5) << "the miniature must split grains";
   // Two processes (three are the other tests'): under the sanitizers each run of the miniature is long.
-  for (int processes : {2}) {
-    const std::string out = dir + "/r" + std::to_string(processes);
-    const Result r = runShell(mpirun(processes) + " oedometer --config " + scene + " --out " + out + " --seed 2 --threads 1");
-    ASSERT_EQ(r.code, 0) << r.out;
-    for (const char* f : {"load_displacement.csv", "crushing.csv", "grading.csv", "history.csv", "final.txt"})
-      EXPECT_EQ(readFile(out + "/" + f), readFile(dir + "/plain/" + f)) << f << ", " << processes << " processes";
-  }
+  const std::string out = dir + "/r2";
+  const Result r = runShell(mpirun(2) + " oedometer --config " + scene + " --out " + out + " --seed 2 --threads 1");
+  ASSERT_EQ(r.code, 0) << r.out;
+  for (const char* f : {"load_displacement.csv", "crushing.csv", "grading.csv", "history.csv", "final.txt"})
+    EXPECT_EQ(readFile(out + "/" + f), readFile(dir + "/plain/" + f)) << f << ", 2 processes";
 }
 
 }  // namespace

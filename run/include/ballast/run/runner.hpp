@@ -62,5 +62,4 @@ struct RestartOptions {
 // does not fit.
 RunSummary restartRun(const std::string& checkpoint, const RestartOptions& options, const RunControl& control);
 
-
 }  // namespace ballast::run
